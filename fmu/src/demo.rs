@@ -1,0 +1,60 @@
+//! The main-job demo: a 0 → 10 mA current step at t = 0.1 s on the
+//! ServoValve at 70 kgf/cm², no load, 1 ms communication steps.
+
+use hydroservo::model::Model;
+use hydroservo::models::servo_valve::{ServoValve, V};
+use hydroservo::simulation::Simulation;
+use hydroservo::units::{L_PER_MIN, UM};
+
+/// Run the step and print a short summary.
+pub fn step_response_summary() -> Result<(), String> {
+    let e = |c: hydroservo::simulation::CallError| c.message;
+    let mut s = Simulation::<ServoValve>::new();
+    s.setup_experiment(None, 0.0, Some(1.0)).map_err(e)?;
+    s.enter_initialization_mode().map_err(e)?;
+    s.exit_initialization_mode().map_err(e)?;
+    let h = 1e-3;
+    let (mut t, mut rows) = (0.0, Vec::new());
+    let wall = std::time::Instant::now();
+    for k in 0..1000 {
+        if k == 100 {
+            s.set_real(&[V::i_diff as u32], &[10e-3]).map_err(e)?;
+        }
+        s.do_step(t, h).map_err(e)?;
+        t = (k + 1) as f64 * h;
+        let r = s
+            .get_real(&[V::x_flapper as u32, V::y_spool as u32, V::Q_A as u32])
+            .map_err(e)?;
+        rows.push((t, r[0], r[1], r[2]));
+    }
+    let wall = wall.elapsed();
+    let last = rows.last().copied().unwrap_or_default();
+    let q_end = last.3;
+    let t63 = rows
+        .iter()
+        .find(|r| r.0 > 0.1 && r.3 >= 0.632 * q_end)
+        .map(|r| (r.0 - 0.1) * 1e3);
+    let peak = rows.iter().map(|r| r.3).fold(f64::MIN, f64::max);
+    let stats = s.model().map(|m| m.solver_stats()).unwrap_or_default();
+    println!("ServoValve step response: i_diff 0 -> 10 mA at t = 0.1 s, p_S = 70 kgf/cm2, no load");
+    println!("  flapper x       {:8.3} um", last.1 / UM);
+    println!("  spool y         {:8.3} um", last.2 / UM);
+    println!("  no-load flow Q_A{:8.3} L/min", q_end / L_PER_MIN);
+    match t63 {
+        Some(t) => println!("  63 % flow after {t:8.1} ms"),
+        None => println!("  63 % flow not reached"),
+    }
+    println!(
+        "  overshoot       {:8.2} %",
+        (peak / q_end - 1.0).max(0.0) * 100.0
+    );
+    println!(
+        "  solver          {} steps ({} rejected), {} RHS evaluations, wall {:.2} ms ({:.0}x real time)",
+        stats.accepted,
+        stats.rejected,
+        stats.rhs_evals,
+        wall.as_secs_f64() * 1e3,
+        1.0 / wall.as_secs_f64()
+    );
+    Ok(())
+}

@@ -1,0 +1,137 @@
+//! One FMU instance as seen through the C ABI: the model, the host's
+//! callbacks, the logging switches and buffers handed back to the host.
+
+use super::types::*;
+use crate::model::{Event, Severity};
+use crate::model_description::LOG_CATEGORIES;
+use crate::registry::Slave;
+use crate::simulation::CallError;
+use std::ffi::CString;
+
+/// Marks a live instance; cleared when freed so stale pointers are caught.
+pub const INSTANCE_MAGIC: u64 = 0x4859_4452_4f53_5256; // "HYDROSRV"
+/// Marks an FMU state allocated by this library.
+pub const STATE_MAGIC: u64 = 0x4859_4452_5354_4154;
+
+pub struct Instance {
+    pub magic: u64,
+    pub name: String,
+    pub c_name: CString,
+    pub resource_location: String,
+    pub callbacks: fmi2CallbackFunctions,
+    pub logging_on: bool,
+    pub categories: [bool; LOG_CATEGORIES.len()],
+    pub slave: Box<dyn Slave>,
+    /// Strings returned by fmi2GetString stay valid until the next call.
+    pub string_buffer: Vec<CString>,
+}
+
+/// An FMU state handed to the host.
+pub struct StateBox {
+    pub magic: u64,
+    pub model: &'static str,
+    pub data: Box<dyn std::any::Any + Send>,
+}
+
+fn category_index(name: &str) -> Option<usize> {
+    LOG_CATEGORIES.iter().position(|(n, _)| *n == name)
+}
+
+/// Send one message through the host's logger, if it gave one.
+pub fn log_raw(
+    cb: &fmi2CallbackFunctions,
+    name: &CString,
+    status: fmi2Status,
+    category: &str,
+    msg: &str,
+) {
+    let Some(logger) = cb.logger else { return };
+    let cat = CString::new(category).unwrap_or_default();
+    let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
+    // "%s" so a '%' in the message is never read as a format directive
+    unsafe {
+        logger(
+            cb.componentEnvironment,
+            name.as_ptr(),
+            status,
+            cat.as_ptr(),
+            c"%s".as_ptr(),
+            text.as_ptr(),
+        );
+    }
+}
+
+impl Instance {
+    pub fn category_enabled(&self, category: &str) -> bool {
+        self.logging_on && category_index(category).is_some_and(|i| self.categories[i])
+    }
+
+    /// Log under `category` if debug logging is on for it.
+    pub fn log(&self, status: fmi2Status, category: &str, msg: &str) {
+        if self.category_enabled(category) {
+            log_raw(&self.callbacks, &self.c_name, status, category, msg);
+        }
+    }
+
+    /// Errors are always reported (they explain a non-OK return), unless the
+    /// host switched the error category off explicitly.
+    pub fn error(&self, err: &CallError) -> fmi2Status {
+        let (status, cat) = if err.fatal {
+            (FMI2_FATAL, "logStatusFatal")
+        } else {
+            (FMI2_ERROR, "logStatusError")
+        };
+        let explicitly_off = category_index(cat).is_some_and(|i| !self.categories[i]);
+        if !explicitly_off {
+            log_raw(&self.callbacks, &self.c_name, status, cat, &err.message);
+        }
+        status
+    }
+
+    pub fn events(&self, events: &[Event]) {
+        for e in events {
+            let status = match e.severity {
+                Severity::Info => FMI2_OK,
+                Severity::Warning => FMI2_WARNING,
+            };
+            self.log(status, e.category, &e.message);
+        }
+    }
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, on: bool, cats: &[String]) -> Result<(), CallError> {
+        if cats.is_empty() {
+            self.logging_on = on;
+            self.categories = [on; LOG_CATEGORIES.len()];
+            if !on {
+                // errors still explain non-OK returns
+                self.categories[4] = true;
+                self.categories[5] = true;
+            }
+            return Ok(());
+        }
+        let mut idx = Vec::with_capacity(cats.len());
+        for c in cats {
+            match category_index(c) {
+                Some(i) => idx.push(i),
+                None => {
+                    return Err(CallError::new(format!(
+                        "fmi2SetDebugLogging: unknown log category '{c}' (declared: {})",
+                        LOG_CATEGORIES
+                            .iter()
+                            .map(|(n, _)| *n)
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )))
+                }
+            }
+        }
+        for i in idx {
+            self.categories[i] = on;
+        }
+        if on {
+            self.logging_on = true;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,20 @@
+//! hydroservo: FMI 2.0 co-simulation FMUs of two classic machine-tool
+//! hydraulic systems.
+//!
+//! - [`models::servo_valve`]: Oshima & Kanai (1958), the hydraulically
+//!   balanced two-stage servo valve (Paper A of `docs/papers.md`).
+//!
+//! Layers: [`variables`] (the declarative table), [`model`] (the model trait),
+//! [`solver`] (RODAS4), [`simulation`] (FMI semantics in safe Rust),
+//! [`model_description`] (XML), [`fmi2`] (the C ABI, the only `unsafe`).
+
+pub mod fmi2;
+pub mod hydraulics;
+pub mod model;
+pub mod model_description;
+pub mod models;
+pub mod registry;
+pub mod simulation;
+pub mod solver;
+pub mod units;
+pub mod variables;

@@ -1,0 +1,232 @@
+//! modelDescription.xml, written from a model's variable table.
+
+use crate::model::Model;
+use crate::simulation::Simulation;
+use crate::units::{unit, UNITS};
+use crate::variables::{Causality, Start, Var, Variability};
+use std::fmt::Write;
+
+/// The log categories every model declares (FMI 2.0 §2.2.4).
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logEvents",
+        "Physical events: end stops, contact, cavitation and pressure clamps",
+    ),
+    (
+        "logSolver",
+        "Internal integrator statistics per communication step",
+    ),
+    ("logCalls", "Every FMI function call with its arguments"),
+    ("logStatusWarning", "Warnings"),
+    (
+        "logStatusError",
+        "Errors: rejected calls and values, with the reason",
+    ),
+    ("logStatusFatal", "Fatal errors"),
+];
+
+/// Escape a string for an XML attribute.
+pub fn xml_escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// Shortest round-trip text of an f64 (Rust's `{:?}` is exact and parseable by XML readers).
+fn num(v: f64) -> String {
+    let s = format!("{v:?}");
+    s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn index_of(table: &[Var], name: &str) -> Option<usize> {
+    table.iter().position(|v| v.name == name).map(|i| i + 1)
+}
+
+/// The complete modelDescription.xml of model `M`.
+pub fn model_description<M: Model>() -> String {
+    let table = M::VARIABLES;
+    let mut x = String::new();
+    let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        x,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{name}" guid="{guid}" description="{desc}" author="hydroservo" version="{ver}" generationTool="hydroservo {ver}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
+        name = M::NAME,
+        guid = Simulation::<M>::token(),
+        desc = xml_escape(M::DESCRIPTION),
+        ver = env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        x,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        M::NAME
+    );
+    // units actually used, in the order of the unit list
+    let used: Vec<_> = UNITS
+        .iter()
+        .filter(|u| table.iter().any(|v| v.unit == u.name))
+        .collect();
+    if !used.is_empty() {
+        let _ = writeln!(x, "  <UnitDefinitions>");
+        for u in used {
+            let mut base = String::new();
+            for (k, e) in [
+                ("kg", u.kg),
+                ("m", u.m),
+                ("s", u.s),
+                ("A", u.a),
+                ("rad", u.rad),
+            ] {
+                if e != 0 {
+                    let _ = write!(base, r#" {k}="{e}""#);
+                }
+            }
+            let _ = writeln!(x, r#"    <Unit name="{}">"#, xml_escape(u.name));
+            let _ = writeln!(x, "      <BaseUnit{base}/>");
+            for (dn, f) in u.display {
+                let _ = writeln!(
+                    x,
+                    r#"      <DisplayUnit name="{}" factor="{}"/>"#,
+                    xml_escape(dn),
+                    num(1.0 / f)
+                );
+            }
+            let _ = writeln!(x, "    </Unit>");
+        }
+        let _ = writeln!(x, "  </UnitDefinitions>");
+    }
+    let _ = writeln!(x, "  <LogCategories>");
+    for (n, d) in LOG_CATEGORIES {
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{n}" description="{}"/>"#,
+            xml_escape(d)
+        );
+    }
+    let _ = writeln!(x, "  </LogCategories>");
+    let _ = writeln!(
+        x,
+        r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
+        num(M::STOP_TIME),
+        num(M::STEP_SIZE)
+    );
+    let _ = writeln!(x, "  <ModelVariables>");
+    for (i, v) in table.iter().enumerate() {
+        let _ = writeln!(x, "    <!-- index {} -->", i + 1);
+        let _ = writeln!(
+            x,
+            r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{}>"#,
+            xml_escape(v.name),
+            v.vr,
+            xml_escape(v.description),
+            causality(v.causality),
+            variability(v.variability),
+            if v.causality == Causality::Parameter {
+                r#" initial="exact""#
+            } else {
+                ""
+            }
+        );
+        let start = |s: String| {
+            if v.has_start() {
+                format!(r#" start="{s}""#)
+            } else {
+                String::new()
+            }
+        };
+        match v.start {
+            Start::Real(s) => {
+                let mut attrs = String::new();
+                if !v.unit.is_empty() {
+                    let _ = write!(attrs, r#" unit="{}""#, xml_escape(v.unit));
+                    if !v.display_unit.is_empty() {
+                        let _ = write!(attrs, r#" displayUnit="{}""#, xml_escape(v.display_unit));
+                    }
+                }
+                if let Some(m) = v.min {
+                    let _ = write!(attrs, r#" min="{}""#, num(m));
+                }
+                if let Some(m) = v.max {
+                    let _ = write!(attrs, r#" max="{}""#, num(m));
+                }
+                let _ = writeln!(x, "      <Real{attrs}{}/>", start(num(s)));
+            }
+            Start::Bool(b) => {
+                let _ = writeln!(x, "      <Boolean{}/>", start(b.to_string()));
+            }
+            Start::Str(s) => {
+                let _ = writeln!(x, "      <String{}/>", start(xml_escape(s)));
+            }
+        }
+        let _ = writeln!(x, "    </ScalarVariable>");
+    }
+    let _ = writeln!(x, "  </ModelVariables>");
+    let _ = writeln!(x, "  <ModelStructure>");
+    let outputs: Vec<(usize, &Var)> = table
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .collect();
+    let _ = writeln!(x, "    <Outputs>");
+    for (i, v) in &outputs {
+        let deps: Vec<String> = v
+            .depends_on
+            .iter()
+            .filter_map(|n| index_of(table, n))
+            .map(|k| k.to_string())
+            .collect();
+        let kinds = vec!["dependent"; deps.len()].join(" ");
+        let _ = writeln!(
+            x,
+            r#"      <Unknown index="{}" dependencies="{}" dependenciesKind="{}"/>"#,
+            i + 1,
+            deps.join(" "),
+            kinds
+        );
+    }
+    let _ = writeln!(x, "    </Outputs>");
+    let _ = writeln!(x, "    <InitialUnknowns>");
+    for (i, _) in &outputs {
+        let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
+    }
+    let _ = writeln!(x, "    </InitialUnknowns>");
+    let _ = writeln!(x, "  </ModelStructure>");
+    let _ = writeln!(x, "</fmiModelDescription>");
+    x
+}
+
+/// Unit check used by the table tests: every unit named in a table is defined.
+pub fn undefined_units(table: &[Var]) -> Vec<&'static str> {
+    table
+        .iter()
+        .filter(|v| !v.unit.is_empty() && unit(v.unit).is_none())
+        .map(|v| v.name)
+        .collect()
+}

@@ -1,0 +1,3 @@
+//! The models served by the one cdylib.
+
+pub mod servo_valve;

@@ -1,0 +1,305 @@
+//! ServoValve: the hydraulically balanced two-stage servo valve of
+//! Oshima & Kanai (1958), nonlinear.
+//!
+//! State (7): armature angle θ, its rate ω, spool position y and velocity v,
+//! effective magnetising current i_m (magnetic hysteresis), and the two nozzle
+//! back pressures p0, p0′ (states only when `compressible`; otherwise they are
+//! solved algebraically from continuity (28) at every evaluation).
+
+pub mod main_stage;
+pub mod params;
+pub mod pilot;
+pub mod torque_motor;
+pub mod variables;
+
+use crate::model::{Event, Model};
+use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
+use crate::units::P_ATM;
+use crate::variables::{Store, Value};
+use nalgebra::SVector;
+use params::ValveParams;
+use serde::{Deserialize, Serialize};
+pub use variables::{V, VARIABLES};
+
+/// Number of states.
+pub const N: usize = 7;
+type State = SVector<f64, N>;
+
+/// Scale of each state for the absolute tolerance (abs_tol = rel_tol × scale).
+const STATE_SCALE: [f64; N] = [1e-3, 1.0, 1e-4, 1e-2, 1e-2, 1e6, 1e6];
+
+/// Inputs held constant over a communication step (dither is added inside).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    pub i_diff: f64,
+    pub ps: f64,
+    pub pt: f64,
+    pub pa: f64,
+    pub pb: f64,
+    pub dither_amplitude: f64,
+    pub dither_frequency: f64,
+}
+
+impl Inputs {
+    pub fn from_store(s: &Store) -> Self {
+        let r = |v: V| s.real(v as u32);
+        Inputs {
+            i_diff: r(V::i_diff),
+            ps: r(V::p_S),
+            pt: r(V::p_T),
+            pa: r(V::p_A),
+            pb: r(V::p_B),
+            dither_amplitude: r(V::dither_amplitude),
+            dither_frequency: r(V::dither_frequency),
+        }
+    }
+
+    /// Applied differential current including dither at time `t` [A].
+    #[inline]
+    pub fn current(&self, t: f64, t0: f64) -> f64 {
+        if self.dither_amplitude > 0.0 {
+            self.i_diff
+                + self.dither_amplitude
+                    * (2.0 * std::f64::consts::PI * self.dither_frequency * (t - t0)).sin()
+        } else {
+            self.i_diff
+        }
+    }
+}
+
+/// The right-hand side for one communication step.
+pub struct ValveOde<'a> {
+    pub p: &'a ValveParams,
+    pub u: Inputs,
+    pub t0: f64,
+}
+
+/// Nozzle back pressures for state `x`: (p0, p0′, cavitating).
+#[inline]
+pub fn back_pressures(p: &ValveParams, u: &Inputs, x: &State) -> (f64, f64, bool) {
+    if p.compressible {
+        let (a, b) = (x[5].max(-P_ATM), x[6].max(-P_ATM));
+        return (a, b, x[5] <= -P_ATM || x[6] <= -P_ATM);
+    }
+    let (left, right) = pilot::side_areas(p, p.lf * x[0], x[2]);
+    let q_face = p.a_face * x[3];
+    let (p0, c0) = pilot::back_pressure(p, &left, u.ps, u.pt, q_face);
+    let (p1, c1) = pilot::back_pressure(p, &right, u.ps, u.pt, -q_face);
+    (p0, p1, c0 || c1)
+}
+
+impl OdeSystem<N> for ValveOde<'_> {
+    #[inline]
+    fn rhs(&self, t: f64, x: &State) -> State {
+        let p = self.p;
+        let u = &self.u;
+        let (theta, omega, y, v, i_m) = (x[0], x[1], x[2], x[3], x[4]);
+        let i_applied = u.current(t, self.t0);
+        let mut dx = State::zeros();
+        dx[0] = omega;
+        dx[1] = torque_motor::flapper_acceleration(p, theta, omega, i_m);
+        let (p0, p0r, _) = back_pressures(p, u, x);
+        dx[2] = v;
+        dx[3] = pilot::spool_acceleration(p, p0, p0r, u.ps, u.pt, y, v);
+        dx[4] = torque_motor::hysteresis_rate(p, i_applied, i_m);
+        if p.compressible {
+            let (left, right) = pilot::side_areas(p, p.lf * theta, y);
+            let (q0, q1) = pilot::side_flows(p, &left, u.ps, u.pt, p0);
+            let (q0r, q1r) = pilot::side_flows(p, &right, u.ps, u.pt, p0r);
+            let k = p.beta / p.v_chamber;
+            // continuity (28) with compressibility: V/β ṗ = Q0 − Q1 − A ẏ
+            let mut d0 = k * (q0 - q1 - p.a_face * v);
+            let mut d1 = k * (q0r - q1r + p.a_face * v);
+            if x[5] <= -P_ATM && d0 < 0.0 {
+                d0 = 0.0;
+            }
+            if x[6] <= -P_ATM && d1 < 0.0 {
+                d1 = 0.0;
+            }
+            dx[5] = d0;
+            dx[6] = d1;
+        }
+        dx
+    }
+}
+
+/// Physical events reported once per transition.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct EventFlags {
+    spool_at_stop: bool,
+    flapper_at_nozzle: bool,
+    cavitating: bool,
+}
+
+/// One ServoValve instance after initialisation.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ServoValve {
+    pub params: ValveParams,
+    x: [f64; N],
+    solver: Rodas4,
+    t0: f64,
+    flags: EventFlags,
+}
+
+impl ServoValve {
+    pub fn state(&self) -> State {
+        State::from_column_slice(&self.x)
+    }
+
+    fn options(&self) -> SolverOptions<N> {
+        let mut abs_tol = [0.0; N];
+        for (a, s) in abs_tol.iter_mut().zip(STATE_SCALE) {
+            *a = self.params.rel_tol * s;
+        }
+        SolverOptions {
+            rel_tol: self.params.rel_tol,
+            abs_tol,
+            h_max: 1e-3,
+            h_min: 1e-14,
+            max_steps_per_call: 2_000_000,
+        }
+    }
+
+    /// Steady state for a constant current (no dither): static torque balance,
+    /// the exact follow-up y = (Y/X)·x, and the balanced back pressures.
+    fn steady_state(p: &ValveParams, u: &Inputs) -> State {
+        let i_m = u.i_diff;
+        let theta = torque_motor::static_angle(p, i_m).clamp(-p.x0 / p.lf, p.x0 / p.lf);
+        let xf = p.lf * theta;
+        let y = (p.y0 / p.x0 * xf).clamp(-p.y_stop, p.y_stop);
+        let mut x = State::zeros();
+        x[0] = theta;
+        x[2] = y;
+        x[4] = i_m;
+        let pinc = ValveParams {
+            compressible: false,
+            ..*p
+        };
+        let (p0, p1, _) = back_pressures(&pinc, u, &x);
+        x[5] = p0;
+        x[6] = p1;
+        x
+    }
+}
+
+impl Model for ServoValve {
+    const NAME: &'static str = "ServoValve";
+    const DESCRIPTION: &'static str = "Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima & Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage";
+    const VARIABLES: &'static [crate::variables::Var] = VARIABLES;
+    const STOP_TIME: f64 = 1.0;
+    const STEP_SIZE: f64 = 1e-3;
+    const DOC_HTML: &'static str = include_str!("doc.html");
+
+    fn check(_store: &Store, _vr: u32, _value: &Value) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn initialize(store: &Store, start_time: f64) -> Result<Self, String> {
+        let params = ValveParams::from_store(store);
+        params.validate()?;
+        let u = Inputs::from_store(store);
+        let x = Self::steady_state(&params, &u);
+        let mut arr = [0.0; N];
+        arr.copy_from_slice(x.as_slice());
+        Ok(ServoValve {
+            params,
+            x: arr,
+            solver: Rodas4::new(),
+            t0: start_time,
+            flags: EventFlags::default(),
+        })
+    }
+
+    fn do_step(
+        &mut self,
+        store: &Store,
+        t: f64,
+        h: f64,
+        events: &mut Vec<Event>,
+    ) -> Result<(), String> {
+        let u = Inputs::from_store(store);
+        let opts = self.options();
+        let ode = ValveOde {
+            p: &self.params,
+            u,
+            t0: self.t0,
+        };
+        let mut x = self.state();
+        self.solver
+            .integrate(&ode, &opts, t, t + h, &mut x)
+            .map_err(|e| e.to_string())?;
+        self.x.copy_from_slice(x.as_slice());
+        self.report_events(&u, t + h, events);
+        Ok(())
+    }
+
+    fn write_outputs(&self, store: &mut Store, _t: f64) {
+        let p = &self.params;
+        let u = Inputs::from_store(store);
+        let x = self.state();
+        let (p0, p0r, _) = back_pressures(p, &u, &x);
+        let (left, right) = pilot::side_areas(p, p.lf * x[0], x[2]);
+        let (q0, _) = pilot::side_flows(p, &left, u.ps, u.pt, p0);
+        let (q0r, _) = pilot::side_flows(p, &right, u.ps, u.pt, p0r);
+        let ports = main_stage::port_flows(p, x[2], u.ps, u.pt, u.pa, u.pb);
+        let forces = torque_motor::pole_forces(p, x[0], x[4]);
+        let mut set = |v: V, value: f64| store.set_real(v as u32, value);
+        set(V::x_flapper, p.lf * x[0]);
+        set(V::y_spool, x[2]);
+        set(V::v_spool, x[3]);
+        set(V::p_nozzle_left, p0);
+        set(V::p_nozzle_right, p0r);
+        set(V::Q_A, ports.q_a);
+        set(V::Q_B, ports.q_b);
+        set(V::Q_pilot, q0 + q0r);
+        set(V::Q_supply, ports.q_supply + q0 + q0r);
+        set(V::F_magnetic, forces.f1 - forces.f2);
+        set(V::F_pole_1, forces.f1);
+        set(V::F_pole_2, forces.f2);
+        set(V::i_magnetic, x[4]);
+        set(V::F_friction, pilot::friction_force(p, u.ps, u.pt, x[3]));
+    }
+
+    fn solver_stats(&self) -> SolverStats {
+        self.solver.stats
+    }
+}
+
+impl ServoValve {
+    fn report_events(&mut self, u: &Inputs, t: f64, events: &mut Vec<Event>) {
+        let p = &self.params;
+        let x = self.state();
+        let at_stop = x[2].abs() >= p.y_stop;
+        if at_stop != self.flags.spool_at_stop {
+            events.push(Event::warning(if at_stop {
+                format!(
+                    "t = {t:.6} s: spool at its end stop (y = {:.1} um)",
+                    x[2] * 1e6
+                )
+            } else {
+                format!("t = {t:.6} s: spool left its end stop")
+            }));
+            self.flags.spool_at_stop = at_stop;
+        }
+        let at_nozzle = (p.lf * x[0]).abs() >= p.x0;
+        if at_nozzle != self.flags.flapper_at_nozzle {
+            events.push(Event::warning(if at_nozzle {
+                format!("t = {t:.6} s: flapper touches a nozzle")
+            } else {
+                format!("t = {t:.6} s: flapper left the nozzle")
+            }));
+            self.flags.flapper_at_nozzle = at_nozzle;
+        }
+        let (_, _, cav) = back_pressures(p, u, &x);
+        if cav != self.flags.cavitating {
+            events.push(Event::warning(if cav {
+                format!(
+                    "t = {t:.6} s: nozzle chamber pressure clamped at absolute vacuum (cavitation)"
+                )
+            } else {
+                format!("t = {t:.6} s: cavitation ended")
+            }));
+            self.flags.cavitating = cav;
+        }
+    }
+}

@@ -1,0 +1,141 @@
+//! Pilot stage: control orifices (26), nozzles (27), continuity (28),
+//! back-pressure forces (29) and the spool (30) of Oshima & Kanai (1958).
+
+use super::params::{ValveParams, DP_REG, STOP_STIFFNESS};
+use crate::hydraulics::{signed_sqrt_reg, signed_sqrt_reg_deriv, smooth_opening};
+use crate::units::P_ATM;
+
+/// Smallest geometric gap kept open by surface roughness [m].
+const MIN_GAP: f64 = 1e-8;
+
+/// Flow areas of one side of the pilot stage.
+#[derive(Clone, Copy, Debug)]
+pub struct SideAreas {
+    /// Control-orifice area α0·π·d0·sinθ·(Y ∓ y), eq. (26) [m²].
+    pub control: f64,
+    /// Nozzle curtain area α1·π·d1·(X ∓ x), eq. (27) [m²].
+    pub nozzle: f64,
+}
+
+/// Areas of the left (p0) and right (p0′) sides for flapper `x` and spool `y`.
+#[inline]
+pub fn side_areas(p: &ValveParams, x: f64, y: f64) -> (SideAreas, SideAreas) {
+    let kc = p.k_control();
+    let kn = p.k_nozzle();
+    let left = SideAreas {
+        control: kc * smooth_opening(p.y0 - y, MIN_GAP),
+        nozzle: kn * smooth_opening(p.x0 - x, MIN_GAP),
+    };
+    let right = SideAreas {
+        control: kc * smooth_opening(p.y0 + y, MIN_GAP),
+        nozzle: kn * smooth_opening(p.x0 + x, MIN_GAP),
+    };
+    (left, right)
+}
+
+/// Flows of one side at back pressure `p0`: (Q0 through the control orifice, Q1 through the nozzle).
+#[inline]
+pub fn side_flows(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, p0: f64) -> (f64, f64) {
+    let c = (2.0 / p.rho).sqrt();
+    let q0 = a.control * c * signed_sqrt_reg(ps - p0, DP_REG);
+    let q1 = a.nozzle * c * signed_sqrt_reg(p0 - pt, DP_REG);
+    (q0, q1)
+}
+
+/// Incompressible back pressure of one side: solves continuity (28)
+/// Q0(p0) = Q1(p0) + q_face, with q_face the face displacement flow (A·ẏ on
+/// the left, −A·ẏ on the right). The residual is strictly decreasing in p0, so
+/// the root is unique; a closed-form guess (exact for the unregularised laws)
+/// is refined by safeguarded Newton. Below absolute vacuum the oil cavitates:
+/// the pressure is clamped there (returns `true` as second value).
+pub fn back_pressure(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, q_face: f64) -> (f64, bool) {
+    let c = (2.0 / p.rho).sqrt();
+    let (ka, kb) = (a.control * c, a.nozzle * c);
+    let span = (ps - pt).max(0.0);
+    // closed form for ka·√(ps − p) = kb·√(p − pt) + q: u = √(p − pt)
+    let s2 = span;
+    let disc = (ka * ka + kb * kb) * s2 - q_face * q_face;
+    let mut pr = if disc >= 0.0 && ka * ka + kb * kb > 0.0 {
+        let u = (-kb * q_face + ka * disc.sqrt()) / (ka * ka + kb * kb);
+        if u >= 0.0 {
+            pt + u * u
+        } else {
+            pt
+        }
+    } else if q_face > 0.0 {
+        pt
+    } else {
+        ps
+    };
+    let f = |pr: f64| {
+        ka * signed_sqrt_reg(ps - pr, DP_REG) - kb * signed_sqrt_reg(pr - pt, DP_REG) - q_face
+    };
+    // bracket for safeguarding
+    let (mut lo, mut hi) = (
+        pt.min(ps) - 10.0 * span - 1e6,
+        ps.max(pt) + 10.0 * span + 1e6,
+    );
+    for _ in 0..40 {
+        let r = f(pr);
+        if r > 0.0 {
+            lo = pr;
+        } else {
+            hi = pr;
+        }
+        let d = -ka * signed_sqrt_reg_deriv(ps - pr, DP_REG)
+            - kb * signed_sqrt_reg_deriv(pr - pt, DP_REG);
+        let mut next = if d < 0.0 { pr - r / d } else { 0.5 * (lo + hi) };
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+        }
+        let done = (next - pr).abs() <= 1e-12 * span.max(1.0) + 1e-9;
+        pr = next;
+        if done {
+            break;
+        }
+    }
+    if pr < -P_ATM {
+        (-P_ATM, true)
+    } else {
+        (pr, false)
+    }
+}
+
+/// Coulomb (hydraulic-lock) friction on the spool, regularised: F = Fc·tanh(v/v_s),
+/// Fc = lock_friction·A·(p_S − p_T).
+#[inline]
+pub fn friction_force(p: &ValveParams, ps: f64, pt: f64, v: f64) -> f64 {
+    let fc = p.lock_friction * p.a_face * (ps - pt).max(0.0);
+    fc * (v / p.v_stick).tanh()
+}
+
+/// End-stop contact force on the spool (stiff spring plus critical damping when engaged).
+#[inline]
+pub fn stop_force(p: &ValveParams, y: f64, v: f64) -> f64 {
+    let pen = y.abs() - p.y_stop;
+    if pen <= 0.0 {
+        return 0.0;
+    }
+    let c = 2.0 * (STOP_STIFFNESS * p.m).sqrt();
+    let f = -y.signum() * STOP_STIFFNESS * pen - c * v;
+    // a contact can push, never pull
+    if y > 0.0 {
+        f.min(0.0)
+    } else {
+        f.max(0.0)
+    }
+}
+
+/// Spool acceleration, eq. (30): m ÿ = A (p0 − p0′) − b ẏ − friction − stop.
+#[inline]
+pub fn spool_acceleration(
+    p: &ValveParams,
+    p0: f64,
+    p0r: f64,
+    ps: f64,
+    pt: f64,
+    y: f64,
+    v: f64,
+) -> f64 {
+    (p.a_face * (p0 - p0r) - p.b * v - friction_force(p, ps, pt, v) + stop_force(p, y, v)) / p.m
+}

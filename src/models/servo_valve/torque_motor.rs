@@ -1,0 +1,89 @@
+//! Torque motor and flapper: eqs. (1)-(25) of Oshima & Kanai (1958).
+
+use super::params::ValveParams;
+use crate::units::MU0;
+
+/// Pole forces for armature angle `theta` and effective magnetising current `i_eff`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoleForces {
+    /// F1 at the narrowing gaps (upper-left, lower-right), eq. (10) [N].
+    pub f1: f64,
+    /// F2 at the widening gaps (upper-right, lower-left), eq. (11) [N].
+    pub f2: f64,
+}
+
+impl PoleForces {
+    /// Torque about the pin: 2·lg·(F1 − F2), eq. (22).
+    pub fn torque(&self, p: &ValveParams) -> f64 {
+        2.0 * p.lg * (self.f1 - self.f2)
+    }
+}
+
+/// Coil flux φ′ = μ0·n·(i1 − i2)·S / (2 Xg), eq. (9) in SI (equal in both gaps).
+#[inline]
+pub fn coil_flux(p: &ValveParams, i_eff: f64) -> f64 {
+    MU0 * p.turns * i_eff * p.s_pole / (2.0 * p.xg0)
+}
+
+/// Magnet flux split between the parallel gaps, eqs. (7), (8): (φ1, φ2).
+#[inline]
+pub fn magnet_flux_split(p: &ValveParams, xg: f64) -> (f64, f64) {
+    let phi1 = p.phi_m * (p.xg0 + xg) / (2.0 * p.xg0);
+    let phi2 = p.phi_m * (p.xg0 - xg) / (2.0 * p.xg0);
+    (phi1, phi2)
+}
+
+/// Pole forces F = kφ·(gap flux)², eqs. (10)-(12), at armature angle `theta`.
+#[inline]
+pub fn pole_forces(p: &ValveParams, theta: f64, i_eff: f64) -> PoleForces {
+    let xg = p.lg * theta;
+    let (phi1, phi2) = magnet_flux_split(p, xg);
+    let phic = coil_flux(p, i_eff);
+    let k = p.k_phi();
+    PoleForces {
+        f1: k * (phi1 + phic).powi(2),
+        f2: k * (phi2 - phic).powi(2),
+    }
+}
+
+/// Rate of the effective magnetising current: the armature iron's coercivity
+/// is a play band of half-width `i_coercive` around the applied current; the
+/// magnetisation relaxes to the nearest point of that band with the eddy-current
+/// time constant. This is the physical hysteresis of Fig. 9.
+#[inline]
+pub fn hysteresis_rate(p: &ValveParams, i_applied: f64, i_eff: f64) -> f64 {
+    let lo = i_applied - p.i_coercive;
+    let hi = i_applied + p.i_coercive;
+    let target = i_eff.clamp(lo, hi);
+    (target - i_eff) / p.tau_eddy
+}
+
+/// Angular acceleration of the armature, eq. (22): J θ̈ = 2 lg (F1 − F2) − bf θ̇ − kP θ − nozzle contact.
+#[inline]
+pub fn flapper_acceleration(p: &ValveParams, theta: f64, omega: f64, i_eff: f64) -> f64 {
+    let forces = pole_forces(p, theta, i_eff);
+    let x = p.lf * theta;
+    // the nozzles are the flapper's mechanical stops at |x| = X
+    let pen = x.abs() - p.x0;
+    let contact = if pen > 0.0 {
+        -x.signum() * p.lf * super::params::STOP_STIFFNESS * pen
+            - p.lf * p.lf * contact_damping(p) * omega
+    } else {
+        0.0
+    };
+    (forces.torque(p) - p.bf * omega - p.kp * theta + contact) / p.j
+}
+
+fn contact_damping(p: &ValveParams) -> f64 {
+    // critically damped contact for the armature's equivalent mass at the nozzle
+    let m_eq = p.j / (p.lf * p.lf);
+    2.0 * (super::params::STOP_STIFFNESS * m_eq).sqrt()
+}
+
+/// Static armature angle for a steady effective current (no contact):
+/// kP θ = 2 lg (F1 − F2) which is linear in this magnetic circuit.
+pub fn static_angle(p: &ValveParams, i_eff: f64) -> f64 {
+    // F1 − F2 = kφ φm (φm xg / Xg + 2 φ′) exactly (eqs. 7-11)
+    let torque_i = 2.0 * p.lg * p.k_phi() * p.phi_m * 2.0 * coil_flux(p, i_eff);
+    torque_i / p.net_stiffness()
+}

@@ -1,0 +1,149 @@
+//! The models this one cdylib serves, found by instantiation token or name.
+
+use crate::model::{Event, Model};
+use crate::model_description::model_description;
+use crate::models::servo_valve::ServoValve;
+use crate::simulation::{CallError, CallResult, Phase, Simulation};
+use crate::solver::SolverStats;
+use crate::variables::Var;
+use std::any::Any;
+
+/// Object-safe view of a [`Simulation`], used behind the C ABI.
+pub trait Slave: Send {
+    fn model_name(&self) -> &'static str;
+    fn variables(&self) -> &'static [Var];
+    fn phase(&self) -> Phase;
+    fn time(&self) -> f64;
+    fn setup_experiment(
+        &mut self,
+        tol: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> CallResult<()>;
+    fn enter_initialization_mode(&mut self) -> CallResult<()>;
+    fn exit_initialization_mode(&mut self) -> CallResult<()>;
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult<()>;
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult<()>;
+    fn set_string(&mut self, vrs: &[u32], values: &[String]) -> CallResult<()>;
+    fn get_real(&mut self, vrs: &[u32]) -> CallResult<Vec<f64>>;
+    fn get_boolean(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>>;
+    fn get_string(&mut self, vrs: &[u32]) -> CallResult<Vec<String>>;
+    fn do_step(&mut self, t: f64, h: f64) -> CallResult<Vec<Event>>;
+    fn terminate(&mut self) -> CallResult<()>;
+    fn reset(&mut self) -> CallResult<()>;
+    fn get_state(&self) -> CallResult<Box<dyn Any + Send>>;
+    fn set_state(&mut self, state: &(dyn Any + Send)) -> CallResult<()>;
+    fn serialize_state(&self, state: &(dyn Any + Send)) -> CallResult<Vec<u8>>;
+    fn deserialize_state(&self, bytes: &[u8]) -> CallResult<Box<dyn Any + Send>>;
+    fn solver_stats(&self) -> Option<SolverStats>;
+}
+
+fn foreign() -> CallError {
+    CallError::new("the FMU state belongs to another model")
+}
+
+impl<M: Model> Slave for Simulation<M> {
+    fn model_name(&self) -> &'static str {
+        M::NAME
+    }
+    fn variables(&self) -> &'static [Var] {
+        M::VARIABLES
+    }
+    fn phase(&self) -> Phase {
+        Simulation::phase(self)
+    }
+    fn time(&self) -> f64 {
+        Simulation::time(self)
+    }
+    fn setup_experiment(
+        &mut self,
+        tol: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> CallResult<()> {
+        Simulation::setup_experiment(self, tol, start, stop)
+    }
+    fn enter_initialization_mode(&mut self) -> CallResult<()> {
+        Simulation::enter_initialization_mode(self)
+    }
+    fn exit_initialization_mode(&mut self) -> CallResult<()> {
+        Simulation::exit_initialization_mode(self)
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult<()> {
+        Simulation::set_real(self, vrs, values)
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult<()> {
+        Simulation::set_boolean(self, vrs, values)
+    }
+    fn set_string(&mut self, vrs: &[u32], values: &[String]) -> CallResult<()> {
+        Simulation::set_string(self, vrs, values)
+    }
+    fn get_real(&mut self, vrs: &[u32]) -> CallResult<Vec<f64>> {
+        Simulation::get_real(self, vrs)
+    }
+    fn get_boolean(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>> {
+        Simulation::get_boolean(self, vrs)
+    }
+    fn get_string(&mut self, vrs: &[u32]) -> CallResult<Vec<String>> {
+        Simulation::get_string(self, vrs)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> CallResult<Vec<Event>> {
+        Simulation::do_step(self, t, h)
+    }
+    fn terminate(&mut self) -> CallResult<()> {
+        Simulation::terminate(self)
+    }
+    fn reset(&mut self) -> CallResult<()> {
+        Simulation::reset(self)
+    }
+    fn get_state(&self) -> CallResult<Box<dyn Any + Send>> {
+        Ok(Box::new(Simulation::get_state(self)?))
+    }
+    fn set_state(&mut self, state: &(dyn Any + Send)) -> CallResult<()> {
+        let s = state.downcast_ref::<Simulation<M>>().ok_or_else(foreign)?;
+        Simulation::set_state(self, s)
+    }
+    fn serialize_state(&self, state: &(dyn Any + Send)) -> CallResult<Vec<u8>> {
+        let s = state.downcast_ref::<Simulation<M>>().ok_or_else(foreign)?;
+        Simulation::<M>::serialize_state(s)
+    }
+    fn deserialize_state(&self, bytes: &[u8]) -> CallResult<Box<dyn Any + Send>> {
+        Ok(Box::new(Simulation::<M>::deserialize_state(bytes)?))
+    }
+    fn solver_stats(&self) -> Option<SolverStats> {
+        Simulation::model(self).map(|m| m.solver_stats())
+    }
+}
+
+/// One model of the cdylib.
+pub struct ModelEntry {
+    pub name: &'static str,
+    pub token: fn() -> String,
+    pub make: fn() -> Box<dyn Slave>,
+    pub model_description: fn() -> String,
+    pub doc_html: &'static str,
+    pub description: &'static str,
+    pub variables: &'static [Var],
+}
+
+fn entry<M: Model>() -> ModelEntry {
+    ModelEntry {
+        name: M::NAME,
+        token: Simulation::<M>::token,
+        make: || Box::new(Simulation::<M>::new()),
+        model_description: model_description::<M>,
+        doc_html: M::DOC_HTML,
+        description: M::DESCRIPTION,
+        variables: M::VARIABLES,
+    }
+}
+
+/// Every model served by this library.
+pub fn models() -> Vec<ModelEntry> {
+    vec![entry::<ServoValve>()]
+}
+
+/// The model whose instantiation token is `token`.
+pub fn by_token(token: &str) -> Option<ModelEntry> {
+    models().into_iter().find(|m| (m.token)() == token)
+}

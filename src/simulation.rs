@@ -1,0 +1,471 @@
+//! FMI 2.0 co-simulation semantics in safe Rust: the per-instance state
+//! machine, the set/get rules of each state, communication-time checks and
+//! FMU state snapshots. The `fmi2` module only converts C arguments and
+//! forwards here, so tests and Rust hosts get the same behaviour as C hosts.
+
+use crate::model::{Event, Model};
+use crate::variables::fnv1a;
+use crate::variables::{interface_token, Causality, Store, Value, VarType, Variability};
+use bincode::Options;
+use serde::{Deserialize, Serialize};
+
+const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// The one bincode configuration used for FMU states (fixed-width integers).
+fn bincode_options() -> impl Options {
+    bincode::DefaultOptions::new()
+        .with_fixint_encoding()
+        .with_little_endian()
+}
+
+/// FMI 2.0 co-simulation states (spec 4.2.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+/// Why a call was refused; `fatal` asks the host to stop using the instance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CallError {
+    pub fatal: bool,
+    pub message: String,
+}
+
+impl CallError {
+    pub fn new(message: impl Into<String>) -> Self {
+        CallError {
+            fatal: false,
+            message: message.into(),
+        }
+    }
+}
+
+pub type CallResult<T> = Result<T, CallError>;
+
+/// One model instance with its FMI state.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+pub struct Simulation<M: Model> {
+    phase: Phase,
+    store: Store,
+    model: Option<M>,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    tolerance: Option<f64>,
+    outputs_dirty: bool,
+}
+
+/// Magic and version of serialised FMU states.
+const STATE_MAGIC: &[u8; 4] = b"HSv1";
+const STATE_VERSION: u16 = 1;
+
+impl<M: Model> Default for Simulation<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<M: Model> Simulation<M> {
+    /// A freshly instantiated model (state `Instantiated`, start values).
+    pub fn new() -> Self {
+        Simulation {
+            phase: Phase::Instantiated,
+            store: Store::new(M::VARIABLES),
+            model: None,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+            outputs_dirty: false,
+        }
+    }
+
+    /// The instantiation token (`guid`) of the model.
+    pub fn token() -> String {
+        interface_token(M::NAME, M::VARIABLES)
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn model(&self) -> Option<&M> {
+        self.model.as_ref()
+    }
+
+    pub fn store(&self) -> &Store {
+        &self.store
+    }
+
+    fn require(&self, fname: &str, allowed: &[Phase]) -> CallResult<()> {
+        if allowed.contains(&self.phase) {
+            Ok(())
+        } else {
+            Err(CallError::new(format!(
+                "{fname} is not allowed in state {:?} (allowed: {allowed:?})",
+                self.phase
+            )))
+        }
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> CallResult<()> {
+        self.require("fmi2SetupExperiment", &[Phase::Instantiated])?;
+        if !start_time.is_finite() {
+            return Err(CallError::new(format!(
+                "startTime = {start_time} is not finite"
+            )));
+        }
+        if let Some(t) = tolerance {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(CallError::new(format!(
+                    "tolerance = {t} must be finite and > 0"
+                )));
+            }
+        }
+        if let Some(s) = stop_time {
+            if !(s.is_finite() && s >= start_time) {
+                return Err(CallError::new(format!(
+                    "stopTime = {s} must be finite and not before startTime {start_time}"
+                )));
+            }
+        }
+        self.tolerance = tolerance;
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.time = start_time;
+        Ok(())
+    }
+
+    /// The tolerance the host passed in fmi2SetupExperiment, if any.
+    pub fn host_tolerance(&self) -> Option<f64> {
+        self.tolerance
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult<()> {
+        self.require("fmi2EnterInitializationMode", &[Phase::Instantiated])?;
+        self.phase = Phase::InitializationMode;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult<()> {
+        self.require("fmi2ExitInitializationMode", &[Phase::InitializationMode])?;
+        match M::initialize(&self.store, self.start_time) {
+            Ok(m) => {
+                m.write_outputs(&mut self.store, self.start_time);
+                self.model = Some(m);
+                self.time = self.start_time;
+                self.outputs_dirty = false;
+                self.phase = Phase::StepComplete;
+                Ok(())
+            }
+            Err(e) => Err(CallError::new(format!("initialisation failed: {e}"))),
+        }
+    }
+
+    /// Which variables may be set in the current state (FMI 2.0 §2.2.7, §4.2.4).
+    fn check_settable(&self, vr: u32, fname: &str) -> CallResult<()> {
+        let var = M::VARIABLES
+            .get(vr as usize)
+            .ok_or_else(|| CallError::new(format!("{fname}: unknown value reference {vr}")))?;
+        let ok = match self.phase {
+            Phase::Instantiated | Phase::InitializationMode => {
+                var.variability != Variability::Constant && var.has_start()
+            }
+            Phase::StepComplete => {
+                var.causality == Causality::Input
+                    || (var.causality == Causality::Parameter
+                        && var.variability == Variability::Tunable)
+            }
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(CallError::new(format!(
+                "{fname}: {} ({:?}, {:?}) cannot be set in state {:?}",
+                var.name, var.causality, var.variability, self.phase
+            )))
+        }
+    }
+
+    fn check_type(vr: u32, ty: VarType, fname: &str) -> CallResult<&'static crate::variables::Var> {
+        let var = M::VARIABLES
+            .get(vr as usize)
+            .ok_or_else(|| CallError::new(format!("{fname}: unknown value reference {vr}")))?;
+        if var.var_type() != ty {
+            return Err(CallError::new(format!(
+                "{fname}: value reference {vr} ({}) is a {:?}, not a {ty:?}",
+                var.name,
+                var.var_type()
+            )));
+        }
+        Ok(var)
+    }
+
+    /// Validate a whole set call first, then apply it: a rejected call changes nothing.
+    fn set_values(
+        &mut self,
+        fname: &str,
+        ty: VarType,
+        vrs: &[u32],
+        values: Vec<Value>,
+    ) -> CallResult<()> {
+        self.require(
+            fname,
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepComplete,
+            ],
+        )?;
+        if vrs.len() != values.len() {
+            return Err(CallError::new(format!(
+                "{fname}: nvr does not match the values"
+            )));
+        }
+        let mut trial = self.store.clone();
+        for (vr, v) in vrs.iter().zip(values.iter()) {
+            let var = Self::check_type(*vr, ty, fname)?;
+            self.check_settable(*vr, fname)?;
+            if let Value::Real(x) = v {
+                var.check_real(*x)
+                    .map_err(|e| CallError::new(format!("{fname}: {e}")))?;
+            }
+            match v {
+                Value::Real(x) => trial.set_real(*vr, *x),
+                Value::Bool(b) => trial.set_boolean(*vr, *b),
+                Value::Str(s) => trial.set_string(*vr, s),
+            }
+        }
+        // cross-variable checks on the would-be store
+        for (vr, v) in vrs.iter().zip(values.iter()) {
+            M::check(&trial, *vr, v).map_err(|e| CallError::new(format!("{fname}: {e}")))?;
+        }
+        self.store = trial;
+        self.outputs_dirty = true;
+        Ok(())
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult<()> {
+        let v = values.iter().map(|x| Value::Real(*x)).collect();
+        self.set_values("fmi2SetReal", VarType::Real, vrs, v)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult<()> {
+        let v = values.iter().map(|x| Value::Bool(*x)).collect();
+        self.set_values("fmi2SetBoolean", VarType::Boolean, vrs, v)
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> CallResult<()> {
+        let v = values.iter().map(|x| Value::Str(x.clone())).collect();
+        self.set_values("fmi2SetString", VarType::String, vrs, v)
+    }
+
+    const GET_PHASES: [Phase; 5] = [
+        Phase::InitializationMode,
+        Phase::StepComplete,
+        Phase::StepFailed,
+        Phase::Terminated,
+        Phase::Error,
+    ];
+
+    /// Recompute outputs that depend on inputs set since the last step.
+    fn refresh_outputs(&mut self) {
+        if !self.outputs_dirty {
+            return;
+        }
+        match (&self.model, self.phase) {
+            (Some(m), Phase::StepComplete) => m.write_outputs(&mut self.store, self.time),
+            (_, Phase::InitializationMode) => {
+                // outputs at the initial point for the current parameters and inputs
+                if let Ok(m) = M::initialize(&self.store, self.start_time) {
+                    m.write_outputs(&mut self.store, self.start_time);
+                }
+            }
+            _ => {}
+        }
+        self.outputs_dirty = false;
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32]) -> CallResult<Vec<f64>> {
+        self.require("fmi2GetReal", &Self::GET_PHASES)?;
+        for vr in vrs {
+            Self::check_type(*vr, VarType::Real, "fmi2GetReal")?;
+        }
+        self.refresh_outputs();
+        Ok(vrs.iter().map(|vr| self.store.real(*vr)).collect())
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>> {
+        self.require("fmi2GetBoolean", &Self::GET_PHASES)?;
+        for vr in vrs {
+            Self::check_type(*vr, VarType::Boolean, "fmi2GetBoolean")?;
+        }
+        Ok(vrs.iter().map(|vr| self.store.boolean(*vr)).collect())
+    }
+
+    pub fn get_string(&mut self, vrs: &[u32]) -> CallResult<Vec<String>> {
+        self.require("fmi2GetString", &Self::GET_PHASES)?;
+        for vr in vrs {
+            Self::check_type(*vr, VarType::String, "fmi2GetString")?;
+        }
+        Ok(vrs
+            .iter()
+            .map(|vr| self.store.string(*vr).to_string())
+            .collect())
+    }
+
+    /// fmi2DoStep: `t` must be the current communication point, `h > 0`.
+    /// A solver failure moves the instance to `Error` (recover with
+    /// fmi2SetFMUstate or fmi2Reset); a bad argument changes nothing.
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<Vec<Event>> {
+        self.require("fmi2DoStep", &[Phase::StepComplete])?;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(CallError::new(format!(
+                "fmi2DoStep: communicationStepSize = {h} must be finite and > 0"
+            )));
+        }
+        let tol = 1e-9 * self.time.abs().max(h).max(1e-3);
+        if !t.is_finite() || (t - self.time).abs() > tol {
+            return Err(CallError::new(format!(
+                "fmi2DoStep: currentCommunicationPoint = {t} but the FMU is at t = {}",
+                self.time
+            )));
+        }
+        let Some(model) = self.model.as_mut() else {
+            return Err(CallError::new("fmi2DoStep: model not initialised"));
+        };
+        let mut events = Vec::new();
+        match model.do_step(&self.store, self.time, h, &mut events) {
+            Ok(()) => {
+                self.time = t + h;
+                model.write_outputs(&mut self.store, self.time);
+                self.outputs_dirty = false;
+                Ok(events)
+            }
+            Err(e) => {
+                self.phase = Phase::Error;
+                Err(CallError::new(format!(
+                    "fmi2DoStep at t = {t}, h = {h}: {e}"
+                )))
+            }
+        }
+    }
+
+    pub fn terminate(&mut self) -> CallResult<()> {
+        self.require("fmi2Terminate", &[Phase::StepComplete, Phase::StepFailed])?;
+        self.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: back to the state right after fmi2Instantiate.
+    pub fn reset(&mut self) -> CallResult<()> {
+        self.require(
+            "fmi2Reset",
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepComplete,
+                Phase::StepFailed,
+                Phase::Terminated,
+                Phase::Error,
+            ],
+        )?;
+        *self = Self::new();
+        Ok(())
+    }
+
+    const STATE_PHASES: [Phase; 6] = [
+        Phase::Instantiated,
+        Phase::InitializationMode,
+        Phase::StepComplete,
+        Phase::StepFailed,
+        Phase::Terminated,
+        Phase::Error,
+    ];
+
+    /// fmi2GetFMUstate: a full copy of the instance.
+    pub fn get_state(&self) -> CallResult<Self> {
+        self.require("fmi2GetFMUstate", &Self::STATE_PHASES)?;
+        Ok(self.clone())
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_state(&mut self, state: &Self) -> CallResult<()> {
+        self.require("fmi2SetFMUstate", &Self::STATE_PHASES)?;
+        *self = state.clone();
+        Ok(())
+    }
+
+    /// fmi2SerializeFMUstate: magic, version, instantiation token, bincode body.
+    pub fn serialize_state(state: &Self) -> CallResult<Vec<u8>> {
+        let body = bincode_options()
+            .serialize(state)
+            .map_err(|e| CallError::new(format!("cannot serialise FMU state: {e}")))?;
+        let token = Self::token();
+        let mut out = Vec::with_capacity(body.len() + 64);
+        out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&STATE_VERSION.to_le_bytes());
+        out.extend_from_slice(&(token.len() as u16).to_le_bytes());
+        out.extend_from_slice(token.as_bytes());
+        out.extend_from_slice(&fnv1a(&body, FNV_OFFSET).to_le_bytes());
+        out.extend_from_slice(&body);
+        Ok(out)
+    }
+
+    /// fmi2DeSerializeFMUstate: rejects foreign, truncated or corrupt bytes.
+    pub fn deserialize_state(bytes: &[u8]) -> CallResult<Self> {
+        let bad = |why: &str| CallError::new(format!("fmi2DeSerializeFMUstate: {why}"));
+        if bytes.len() < 8 || &bytes[..4] != STATE_MAGIC {
+            return Err(bad("not a hydroservo FMU state (bad magic)"));
+        }
+        let version = u16::from_le_bytes([bytes[4], bytes[5]]);
+        if version != STATE_VERSION {
+            return Err(bad(&format!(
+                "state version {version}, this FMU reads {STATE_VERSION}"
+            )));
+        }
+        let tlen = u16::from_le_bytes([bytes[6], bytes[7]]) as usize;
+        let token = Self::token();
+        if bytes.len() < 8 + tlen || &bytes[8..8 + tlen] != token.as_bytes() {
+            return Err(bad(&format!(
+                "state belongs to another model or interface (expected {token})"
+            )));
+        }
+        let rest = &bytes[8 + tlen..];
+        if rest.len() < 8 {
+            return Err(bad("truncated state"));
+        }
+        let (sum, body) = rest.split_at(8);
+        let mut sum8 = [0u8; 8];
+        sum8.copy_from_slice(sum);
+        if u64::from_le_bytes(sum8) != fnv1a(body, FNV_OFFSET) {
+            return Err(bad("checksum mismatch (corrupt state)"));
+        }
+        let state: Self = bincode_options()
+            .with_limit(body.len() as u64)
+            .deserialize(body)
+            .map_err(|e| bad(&format!("corrupt state: {e}")))?;
+        if state.store.len() != M::VARIABLES.len() {
+            return Err(bad("variable count mismatch"));
+        }
+        Ok(state)
+    }
+}

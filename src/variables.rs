@@ -1,0 +1,283 @@
+//! The declarative variable table every model is described by.
+//!
+//! One table per model generates the value references (a `#[repr(u32)]` enum),
+//! the `modelDescription.xml`, the generated documentation and the log entity
+//! paths. Nothing else keeps a list of variables.
+
+use serde::{Deserialize, Serialize};
+
+/// FMI 2.0 causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Local,
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// The start value, which also fixes the FMI type of the variable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Bool(bool),
+    Str(&'static str),
+}
+
+/// A runtime value of a variable.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Value {
+    Real(f64),
+    Bool(bool),
+    Str(String),
+}
+
+/// FMI base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Boolean,
+    String,
+}
+
+/// One row of a model's variable table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Var {
+    pub name: &'static str,
+    pub vr: u32,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub start: Start,
+    /// SI unit name as declared in `UnitDefinitions` ("" = dimensionless).
+    pub unit: &'static str,
+    /// Display unit offered to the user ("" = the SI unit).
+    pub display_unit: &'static str,
+    pub description: &'static str,
+    /// Physical lower bound (also written as `min`); values below are rejected.
+    pub min: Option<f64>,
+    /// Physical upper bound (also written as `max`).
+    pub max: Option<f64>,
+    /// Strictly positive quantity (mass, tolerance…): zero is rejected too.
+    pub positive: bool,
+    /// Rerun entity path of the variable.
+    pub entity: &'static str,
+    /// Names of the inputs this output depends on directly within a
+    /// communication point (direct feedthrough, for `ModelStructure`).
+    pub depends_on: &'static [&'static str],
+}
+
+impl Var {
+    /// Defaults for the struct-update syntax in the tables.
+    pub const DEFAULT: Var = Var {
+        name: "",
+        vr: 0,
+        causality: Causality::Local,
+        variability: Variability::Continuous,
+        start: Start::Real(0.0),
+        unit: "",
+        display_unit: "",
+        description: "",
+        min: None,
+        max: None,
+        positive: false,
+        entity: "",
+        depends_on: &[],
+    };
+
+    pub fn var_type(&self) -> VarType {
+        match self.start {
+            Start::Real(_) => VarType::Real,
+            Start::Bool(_) => VarType::Boolean,
+            Start::Str(_) => VarType::String,
+        }
+    }
+
+    /// FMI 2.0 `initial`: exact for parameters and inputs, calculated for outputs.
+    pub fn initial(&self) -> Initial {
+        match self.causality {
+            Causality::Parameter | Causality::Input => Initial::Exact,
+            Causality::Output | Causality::Local => Initial::Calculated,
+        }
+    }
+
+    /// Whether a start value is written to the XML (exact/approx only).
+    pub fn has_start(&self) -> bool {
+        self.initial() != Initial::Calculated
+    }
+
+    /// Initial value in the store.
+    pub fn start_value(&self) -> Value {
+        match self.start {
+            Start::Real(v) => Value::Real(v),
+            Start::Bool(b) => Value::Bool(b),
+            Start::Str(s) => Value::Str(s.to_string()),
+        }
+    }
+
+    /// Check a real value against the physical bounds of the variable.
+    pub fn check_real(&self, v: f64) -> Result<(), String> {
+        if !v.is_finite() {
+            return Err(format!("{} = {v}: value must be finite", self.name));
+        }
+        if let Some(lo) = self.min {
+            if v < lo {
+                return Err(format!(
+                    "{} = {v} {}: below the physical minimum {lo}",
+                    self.name, self.unit
+                ));
+            }
+        }
+        if let Some(hi) = self.max {
+            if v > hi {
+                return Err(format!(
+                    "{} = {v} {}: above the physical maximum {hi}",
+                    self.name, self.unit
+                ));
+            }
+        }
+        if self.positive && v <= 0.0 {
+            return Err(format!(
+                "{} = {v} {}: must be strictly positive",
+                self.name, self.unit
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Builds a variable table: a `#[repr(u32)]` enum of value references and the
+/// `&[Var]` table whose row `i` has value reference `i`.
+#[macro_export]
+macro_rules! variable_table {
+    ($(#[$m:meta])* $enum:ident, $table:ident;
+     $( $id:ident { $($field:ident : $val:expr),* $(,)? } ),* $(,)?) => {
+        $(#[$m])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        #[repr(u32)]
+        #[allow(non_camel_case_types)]
+        pub enum $enum { $($id),* }
+        /// The model's variable table (row index = value reference).
+        pub const $table: &[$crate::variables::Var] = &[
+            $( $crate::variables::Var {
+                vr: $enum::$id as u32,
+                $($field: $val,)*
+                ..$crate::variables::Var::DEFAULT
+            } ),*
+        ];
+    };
+}
+
+/// Values of all variables of one instance, indexed by value reference.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Store {
+    values: Vec<Value>,
+}
+
+impl Store {
+    pub fn new(table: &[Var]) -> Self {
+        Store {
+            values: table.iter().map(Var::start_value).collect(),
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// Real value of row `vr` (0.0 for a non-real row, which a table test rules out).
+    #[inline]
+    pub fn real(&self, vr: u32) -> f64 {
+        match self.values.get(vr as usize) {
+            Some(Value::Real(v)) => *v,
+            _ => 0.0,
+        }
+    }
+
+    #[inline]
+    pub fn set_real(&mut self, vr: u32, v: f64) {
+        if let Some(slot) = self.values.get_mut(vr as usize) {
+            *slot = Value::Real(v);
+        }
+    }
+
+    pub fn boolean(&self, vr: u32) -> bool {
+        matches!(self.values.get(vr as usize), Some(Value::Bool(true)))
+    }
+
+    pub fn set_boolean(&mut self, vr: u32, v: bool) {
+        if let Some(slot) = self.values.get_mut(vr as usize) {
+            *slot = Value::Bool(v);
+        }
+    }
+
+    pub fn string(&self, vr: u32) -> &str {
+        match self.values.get(vr as usize) {
+            Some(Value::Str(s)) => s,
+            _ => "",
+        }
+    }
+
+    pub fn set_string(&mut self, vr: u32, v: &str) {
+        if let Some(slot) = self.values.get_mut(vr as usize) {
+            *slot = Value::Str(v.to_string());
+        }
+    }
+}
+
+/// Stable 64-bit FNV-1a hash.
+pub fn fnv1a(bytes: &[u8], mut h: u64) -> u64 {
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}
+
+/// Instantiation token: a hash of the model name and every interface-relevant
+/// field of its table, formatted like a GUID. Changing the interface changes it.
+pub fn interface_token(model: &str, table: &[Var]) -> String {
+    let mut text = String::from(model);
+    for v in table {
+        text.push_str(&format!(
+            "|{}:{}:{:?}:{:?}:{:?}:{}:{:?}",
+            v.name,
+            v.vr,
+            v.causality,
+            v.variability,
+            v.var_type(),
+            v.unit,
+            v.start
+        ));
+    }
+    let a = fnv1a(text.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let b = fnv1a(text.as_bytes(), a ^ 0x9e37_79b9_7f4a_7c15);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}

@@ -1,0 +1,3 @@
+fn main() {
+    println!("viewer: scenarios land with the Rerun logging issue; see README");
+}
