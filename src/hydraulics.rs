@@ -1,21 +1,32 @@
 //! The shared laws of oil hydraulics, SI units.
 
-/// Signed square root with a finite slope at zero:
-/// `sgn(dp)·√|dp|` for |dp| ≫ `delta`, linear (slope 1/√delta) near zero.
-/// Used for every turbulent (√Δp) orifice so reverse flow is continuous
-/// and the solver's Jacobian stays finite at Δp = 0.
+/// Signed square root with a finite slope at zero: exactly `sgn(dp)·√|dp|`
+/// for |dp| ≥ `delta`, and the odd cubic √δ·(5z − z³)/4 (z = dp/δ) inside,
+/// which matches value and slope at |dp| = δ (C¹) and has the finite slope
+/// 5/(4√δ) at zero. Used for every turbulent (√Δp) orifice so reverse flow is
+/// continuous and the solver's Jacobian stays finite at Δp = 0, while the law
+/// is the paper's exact √Δp in every normal operating condition.
 #[inline]
 pub fn signed_sqrt_reg(dp: f64, delta: f64) -> f64 {
-    dp / (dp * dp + delta * delta).sqrt().sqrt()
+    let a = dp.abs();
+    if a >= delta {
+        dp.signum() * a.sqrt()
+    } else {
+        let z = dp / delta;
+        delta.sqrt() * (5.0 * z - z * z * z) * 0.25
+    }
 }
 
 /// Derivative of [`signed_sqrt_reg`] with respect to `dp`.
 #[inline]
 pub fn signed_sqrt_reg_deriv(dp: f64, delta: f64) -> f64 {
-    let r2 = dp * dp + delta * delta;
-    let r = r2.sqrt();
-    // d/dp [dp · r^(-1/2)] = r^(-1/2) - dp² r^(-5/2)/2
-    1.0 / r.sqrt() - 0.5 * dp * dp / (r2 * r.sqrt())
+    let a = dp.abs();
+    if a >= delta {
+        0.5 / a.sqrt()
+    } else {
+        let z = dp / delta;
+        (5.0 - 3.0 * z * z) * 0.25 / delta.sqrt()
+    }
 }
 
 /// Turbulent orifice: Q = cd·area·√(2Δp/ρ), sign of Δp, regularised.
@@ -53,18 +64,23 @@ mod tests {
         let d = 1e3;
         for dp in [1e5, 3.4e6, 7e6] {
             let r = signed_sqrt_reg(dp, d) / dp.sqrt();
-            assert!((r - 1.0).abs() < 1e-4, "dp {dp}: ratio {r}");
+            assert!((r - 1.0).abs() < 1e-15, "dp {dp}: ratio {r}");
             assert_eq!(signed_sqrt_reg(-dp, d), -signed_sqrt_reg(dp, d));
         }
-        // finite slope 1/√δ at zero
+        // finite slope 5/(4√δ) at zero
         let s = signed_sqrt_reg(1e-3, d) / 1e-3;
-        assert!((s - 1.0 / d.sqrt()).abs() / s < 1e-6);
+        assert!((s - 1.25 / d.sqrt()).abs() / s < 1e-6);
+        // continuous value and slope at the blend point
+        let (lo, hi) = (signed_sqrt_reg(d * (1.0 - 1e-9), d), signed_sqrt_reg(d * (1.0 + 1e-9), d));
+        assert!((hi - lo).abs() < 1e-7 * d.sqrt());
+        let (dlo, dhi) = (signed_sqrt_reg_deriv(d * (1.0 - 1e-9), d), signed_sqrt_reg_deriv(d * (1.0 + 1e-9), d));
+        assert!((dhi - dlo).abs() < 1e-6 * dhi);
     }
 
     #[test]
     fn regularised_sqrt_derivative_matches_finite_difference() {
         let d = 1e3;
-        for dp in [-5e4, -10.0, 0.0, 300.0, 2e5] {
+        for dp in [-5e4, -10.0, 0.0, 300.0, 999.0, 2e5] {
             let e = 1e-3;
             let fd = (signed_sqrt_reg(dp + e, d) - signed_sqrt_reg(dp - e, d)) / (2.0 * e);
             let an = signed_sqrt_reg_deriv(dp, d);

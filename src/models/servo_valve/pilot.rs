@@ -67,6 +67,10 @@ pub fn back_pressure(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, q_face: f
     } else {
         ps
     };
+    // exact when both orifices are outside the regularised band (the normal case)
+    if ps - pr >= DP_REG && pr - pt >= DP_REG {
+        return (pr, false);
+    }
     let f = |pr: f64| {
         ka * signed_sqrt_reg(ps - pr, DP_REG) - kb * signed_sqrt_reg(pr - pt, DP_REG) - q_face
     };
