@@ -71,9 +71,15 @@ mod tests {
         let s = signed_sqrt_reg(1e-3, d) / 1e-3;
         assert!((s - 1.25 / d.sqrt()).abs() / s < 1e-6);
         // continuous value and slope at the blend point
-        let (lo, hi) = (signed_sqrt_reg(d * (1.0 - 1e-9), d), signed_sqrt_reg(d * (1.0 + 1e-9), d));
+        let (lo, hi) = (
+            signed_sqrt_reg(d * (1.0 - 1e-9), d),
+            signed_sqrt_reg(d * (1.0 + 1e-9), d),
+        );
         assert!((hi - lo).abs() < 1e-7 * d.sqrt());
-        let (dlo, dhi) = (signed_sqrt_reg_deriv(d * (1.0 - 1e-9), d), signed_sqrt_reg_deriv(d * (1.0 + 1e-9), d));
+        let (dlo, dhi) = (
+            signed_sqrt_reg_deriv(d * (1.0 - 1e-9), d),
+            signed_sqrt_reg_deriv(d * (1.0 + 1e-9), d),
+        );
         assert!((dhi - dlo).abs() < 1e-6 * dhi);
     }
 

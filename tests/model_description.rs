@@ -1,0 +1,145 @@
+//! The generated modelDescription.xml and the variable tables.
+
+use hydroservo::model_description::undefined_units;
+use hydroservo::registry::models;
+use hydroservo::units::unit;
+use hydroservo::variables::{Causality, Start};
+use std::collections::HashSet;
+
+#[test]
+fn checked_in_xml_matches_the_generated_one() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    for m in models() {
+        let path = root
+            .join("modelDescription")
+            .join(format!("{}.xml", m.name));
+        let checked_in =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let generated = (m.model_description)();
+        assert!(
+            checked_in == generated,
+            "{} drifted from the variable table: run `cargo run --release -p fmu -- --write-xml` and review the diff",
+            path.display()
+        );
+    }
+}
+
+#[test]
+fn tables_are_consistent() {
+    for m in models() {
+        let t = m.variables;
+        let mut names = HashSet::new();
+        let mut entities = HashSet::new();
+        for (i, v) in t.iter().enumerate() {
+            assert_eq!(v.vr as usize, i, "{}: row {i} has vr {}", m.name, v.vr);
+            assert!(
+                names.insert(v.name),
+                "{}: duplicate name {}",
+                m.name,
+                v.name
+            );
+            assert!(
+                entities.insert(v.entity),
+                "{}: duplicate entity {}",
+                m.name,
+                v.entity
+            );
+            assert!(
+                v.entity.starts_with('/'),
+                "{}: entity of {} not absolute",
+                m.name,
+                v.name
+            );
+            assert!(
+                !v.description.is_empty(),
+                "{}: {} has no description",
+                m.name,
+                v.name
+            );
+            if !v.display_unit.is_empty() {
+                let u = unit(v.unit).unwrap_or_else(|| panic!("unit {} undefined", v.unit));
+                assert!(
+                    u.display.iter().any(|(n, _)| *n == v.display_unit),
+                    "{}: display unit {} not defined for {}",
+                    v.name,
+                    v.display_unit,
+                    v.unit
+                );
+            }
+            if let Start::Real(s) = v.start {
+                if v.has_start() {
+                    assert!(
+                        v.check_real(s).is_ok(),
+                        "{}: start of {} violates its bounds",
+                        m.name,
+                        v.name
+                    );
+                }
+            }
+            for d in v.depends_on {
+                let dep = t.iter().find(|w| w.name == *d);
+                assert!(
+                    dep.is_some_and(|w| w.causality == Causality::Input),
+                    "{}: {} depends on {d}, which is not an input",
+                    m.name,
+                    v.name
+                );
+            }
+        }
+        assert!(undefined_units(t).is_empty(), "{}: undefined units", m.name);
+    }
+}
+
+#[test]
+fn token_changes_with_the_interface() {
+    use hydroservo::variables::interface_token;
+    for m in models() {
+        let t = (m.token)();
+        assert_eq!(t, interface_token(m.name, m.variables));
+        let mut other: Vec<_> = m.variables.to_vec();
+        other[0].name = "renamed";
+        assert_ne!(t, interface_token(m.name, &other));
+        assert!(
+            t.starts_with('{') && t.ends_with('}') && t.len() == 38,
+            "{t}"
+        );
+    }
+}
+
+#[test]
+fn xml_declares_units_display_units_and_exact_structure() {
+    for m in models() {
+        let xml = (m.model_description)();
+        for u in ["Pa", "m", "A", "m3/s"] {
+            if m.variables.iter().any(|v| v.unit == u) {
+                assert!(xml.contains(&format!("<Unit name=\"{u}\">")), "{u} missing");
+            }
+        }
+        for du in ["kgf/cm2", "bar", "um", "mA", "L/min"] {
+            assert!(
+                xml.contains(&format!("<DisplayUnit name=\"{du}\"")),
+                "{du} missing"
+            );
+        }
+        let outputs = m
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .count();
+        let outs = xml
+            .split("<Outputs>")
+            .nth(1)
+            .and_then(|s| s.split("</Outputs>").next())
+            .unwrap_or("");
+        assert_eq!(outs.matches("<Unknown").count(), outputs);
+        let init = xml
+            .split("<InitialUnknowns>")
+            .nth(1)
+            .and_then(|s| s.split("</InitialUnknowns>").next())
+            .unwrap_or("");
+        assert_eq!(init.matches("<Unknown").count(), outputs);
+        assert!(xml.contains("canHandleVariableCommunicationStepSize=\"true\""));
+        assert!(xml.contains("canGetAndSetFMUstate=\"true\""));
+        assert!(xml.contains("canSerializeFMUstate=\"true\""));
+    }
+}
