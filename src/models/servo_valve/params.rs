@@ -105,8 +105,9 @@ impl ValveParams {
                 2.0 * self.k_phi() * self.phi_m.powi(2) * self.lg.powi(2)
             ));
         }
-        if self.lg * self.phi_m / self.xg0 * 0.0 != 0.0 {
-            return Err("non-finite torque-motor geometry".into());
+        let derived = [self.k_phi(), self.magnetic_spring(), self.k_nozzle(), self.k_control()];
+        if derived.iter().any(|v| !v.is_finite()) {
+            return Err("torque-motor or orifice geometry gives non-finite coefficients".into());
         }
         Ok(())
     }
