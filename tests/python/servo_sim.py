@@ -1,20 +1,21 @@
 """Small, fast simulation helpers for the ServoValve physics tests.
 
-`run()` drives one FMU2Slave instance with a per-step current sequence: the
-value ``i[k]`` is set (one fmi2SetReal) before the step [t_k, t_k + h] and the
-requested outputs are read (one fmi2GetReal) at t_k + h. The FMU holds inputs
-constant over a communication step (canInterpolateInputs = false), so this is
-exactly the zero-order hold the FMU sees.
+`Servo.run()` drives one FMU2Slave instance with a per-step current sequence:
+``i[k]`` is set (one fmi2SetReal) before the step [t_k, t_k + h] and the
+requested outputs are read (one fmi2GetReal) at t_k + h. The FMU holds its
+inputs constant over a communication step (canInterpolateInputs = false), so
+this is exactly the zero-order hold the FMU sees; the dither, when enabled, is
+generated inside the FMU and is continuous within a step.
 
-`sine_fit()` fits a·sin + b·cos (+ offset) at a known frequency by least
-squares; `whole_period_mean()` averages over an integer number of periods.
+`sine_fit()` fits a·sin + b·cos + c at a known frequency by least squares;
+`whole_period_mean()` averages over an integer number of periods.
 """
 
 import numpy as np
 
 from conftest import KGF_CM2, MA, new_slave
 
-P_S_RATED = 70.0 * KGF_CM2
+P_S_RATED = 70.0 * KGF_CM2  # Pa, the paper's rated supply
 
 
 def no_load_pressures(ps):
@@ -23,7 +24,7 @@ def no_load_pressures(ps):
 
 
 class Servo:
-    """One initialised ServoValve co-simulation instance."""
+    """One initialised ServoValve co-simulation instance (start time 0)."""
 
     def __init__(self, md, unzipdir, vr, start=None, booleans=None, outputs=("y_spool",),
                  name="servo"):
@@ -31,32 +32,28 @@ class Servo:
         self.slave = new_slave(md, unzipdir, name=name)
         self.slave.setupExperiment(startTime=0.0)
         self.slave.enterInitializationMode()
-        start = dict(start or {})
         if start:
-            self.slave.setReal([vr[k] for k in start], list(start.values()))
+            self.slave.setReal([vr[k] for k in start], [float(v) for v in start.values()])
         if booleans:
-            self.slave.setBoolean([vr[k] for k in booleans], list(booleans.values()))
+            self.slave.setBoolean([vr[k] for k in booleans], [bool(v) for v in booleans.values()])
         self.slave.exitInitializationMode()
         self.t = 0.0
         self.outputs = list(outputs)
         self._out_vrs = [vr[k] for k in self.outputs]
         self._vr_i = [vr["i_diff"]]
 
-    def set(self, **values):
-        self.slave.setReal([self.vr[k] for k in values], list(values.values()))
-
-    def get(self, *names):
-        return self.slave.getReal([self.vr[k] for k in names])
+    def col(self, name):
+        """Column of output `name` in the arrays returned by run()."""
+        return self.outputs.index(name)
 
     def run(self, i_seq, h):
-        """Apply i_seq[k] over step k (ZOH); return (t_end_of_step, outputs[n, m])."""
+        """Apply i_seq[k] over step k (ZOH); return (t at end of each step, outputs[n, m])."""
         i_seq = np.asarray(i_seq, dtype=float)
         n = len(i_seq)
         out = np.empty((n, len(self._out_vrs)))
         t_end = np.empty(n)
-        s = self.slave
+        set_real, get_real, do_step = self.slave.setReal, self.slave.getReal, self.slave.doStep
         vr_i, vr_o = self._vr_i, self._out_vrs
-        set_real, get_real, do_step = s.setReal, s.getReal, s.doStep
         t0 = self.t
         t = t0
         for k in range(n):
@@ -69,9 +66,8 @@ class Servo:
         return t_end, out
 
     def hold(self, i, duration, h):
-        """Constant current for `duration` (whole number of steps)."""
-        n = int(round(duration / h))
-        return self.run(np.full(n, i), h)
+        """Constant current for `duration` (rounded to whole steps)."""
+        return self.run(np.full(int(round(duration / h)), i), h)
 
     def close(self):
         self.slave.terminate()
@@ -85,9 +81,9 @@ class Servo:
 
 
 def sine_fit(t, x, f):
-    """Least-squares fit x ≈ c + a·sin(ωt) + b·cos(ωt): returns (amplitude, phase, offset).
+    """Least-squares fit x ≈ c + a·sin(ωt) + b·cos(ωt).
 
-    phase is that of x relative to sin(ωt) (x ≈ c + A·sin(ωt + phase)).
+    Returns (amplitude, phase, offset) with x ≈ offset + amplitude·sin(ωt + phase).
     """
     w = 2.0 * np.pi * f
     m = np.column_stack([np.ones_like(t), np.sin(w * t), np.cos(w * t)])
@@ -96,17 +92,12 @@ def sine_fit(t, x, f):
 
 
 def whole_period_mean(t, x, f, t_from):
-    """Mean of x over the largest whole number of periods 1/f that fits after t_from."""
+    """Mean of uniformly sampled x over the largest whole number of periods 1/f after t_from."""
     t = np.asarray(t)
     x = np.asarray(x)
-    sel = t > t_from
-    span = t[sel][-1] - t[sel][0]
-    n_per = int(np.floor(span * f + 1e-9))
+    idx = np.flatnonzero(t > t_from)
+    dt = t[1] - t[0]
+    n_per = int(np.floor((len(idx) * dt) * f + 1e-9))
     assert n_per >= 1, "less than one period to average over"
-    t_last = t[sel][0] + n_per / f
-    sel &= t <= t_last + 1e-12
-    return float(np.mean(x[sel]))
-
-
-__all__ = ["KGF_CM2", "MA", "P_S_RATED", "Servo", "no_load_pressures", "sine_fit",
-           "whole_period_mean"]
+    n = int(round(n_per / f / dt))
+    return float(np.mean(x[idx[:n]]))
