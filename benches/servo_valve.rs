@@ -13,7 +13,10 @@ use std::time::Instant;
 fn step_response(compressible: bool, dither: f64, rel_tol: f64) -> (Vec<f64>, SolverStats) {
     let mut s = Simulation::<ServoValve>::new();
     let _ = s.set_boolean(&[V::compressible as u32], &[compressible]);
-    let _ = s.set_real(&[V::rel_tol as u32, V::dither_amplitude as u32], &[rel_tol, dither]);
+    let _ = s.set_real(
+        &[V::rel_tol as u32, V::dither_amplitude as u32],
+        &[rel_tol, dither],
+    );
     let _ = s.setup_experiment(None, 0.0, Some(1.0));
     let _ = s.enter_initialization_mode();
     let _ = s.exit_initialization_mode();
@@ -23,7 +26,11 @@ fn step_response(compressible: bool, dither: f64, rel_tol: f64) -> (Vec<f64>, So
             let _ = s.set_real(&[V::i_diff as u32], &[10e-3]);
         }
         let _ = s.do_step(k as f64 * 1e-3, 1e-3);
-        ys.push(s.get_real(&[V::y_spool as u32]).map(|v| v[0]).unwrap_or(f64::NAN));
+        ys.push(
+            s.get_real(&[V::y_spool as u32])
+                .map(|v| v[0])
+                .unwrap_or(f64::NAN),
+        );
     }
     let stats = s.model().map(|m| m.solver_stats()).unwrap_or_default();
     (ys, stats)
@@ -44,7 +51,11 @@ fn report() {
         let wall = t.elapsed().as_secs_f64() / n as f64;
         let (ys, st) = last.unwrap_or_default();
         let (yr, _) = step_response(comp, dither, 1e-10);
-        let err = ys.iter().zip(&yr).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let err = ys
+            .iter()
+            .zip(&yr)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         println!(
             "ServoValve {name}: {:.2} ms per simulated second ({:.0}x real time), {} RHS evaluations/s, {} steps ({} rejected), max |y - y_ref(1e-10)| = {:.2e} m ({:.1e} of full scale)",
             wall * 1e3,
@@ -62,8 +73,12 @@ fn bench(c: &mut Criterion) {
     report();
     let mut g = c.benchmark_group("servo_valve_1s_step_1ms");
     g.sample_size(20);
-    g.bench_function("incompressible", |b| b.iter(|| black_box(step_response(false, 0.0, 1e-6))));
-    g.bench_function("compressible", |b| b.iter(|| black_box(step_response(true, 0.0, 1e-6))));
+    g.bench_function("incompressible", |b| {
+        b.iter(|| black_box(step_response(false, 0.0, 1e-6)))
+    });
+    g.bench_function("compressible", |b| {
+        b.iter(|| black_box(step_response(true, 0.0, 1e-6)))
+    });
     g.finish();
 }
 

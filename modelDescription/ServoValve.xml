@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{1f24df0d-9080-fdb5-c57a-a0d16f3d58ee}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{ecb8752a-9f3f-1612-47e0-3dafff0a95fc}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ServoValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -217,110 +217,116 @@
       <Real unit="m/s" start="5e-7"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="spool_stop" valueReference="33" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00025"/>
+    <ScalarVariable name="kinetic_ratio" valueReference="33" description="Kinetic (sliding) friction as a fraction of the static (breakaway) friction" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.3"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="bulk_modulus" valueReference="34" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="1400000000"/>
+    <ScalarVariable name="v_stribeck" valueReference="34" description="Stribeck velocity: the friction falls from static to kinetic over this sliding speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.005"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="chamber_volume" valueReference="35" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="3e-7"/>
+    <ScalarVariable name="spool_stop" valueReference="35" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00025"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="port_width_w" valueReference="36" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.021"/>
+    <ScalarVariable name="bulk_modulus" valueReference="36" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="1400000000"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="lap" valueReference="37" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-0.0002" max="0.0002" start="0"/>
+    <ScalarVariable name="chamber_volume" valueReference="37" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="3e-7"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="radial_clearance" valueReference="38" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" start="2e-6"/>
+    <ScalarVariable name="port_width_w" valueReference="38" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.021"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="Cd_main" valueReference="39" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact">
-      <Real max="1" start="0.61"/>
+    <ScalarVariable name="lap" valueReference="39" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-0.0002" max="0.0002" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="x_flapper" valueReference="40" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="radial_clearance" valueReference="40" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="2e-6"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="y_spool" valueReference="41" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="Cd_main" valueReference="41" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact">
+      <Real max="1" start="0.61"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="v_spool" valueReference="42" description="Spool velocity" causality="output" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s"/>
+    <ScalarVariable name="x_flapper" valueReference="42" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="p_nozzle_left" valueReference="43" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    <ScalarVariable name="y_spool" valueReference="43" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="p_nozzle_right" valueReference="44" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    <ScalarVariable name="v_spool" valueReference="44" description="Spool velocity" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="Q_A" valueReference="45" description="Flow out of port A into the load" causality="output" variability="continuous">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="p_nozzle_left" valueReference="45" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="Q_B" valueReference="46" description="Flow out of port B into the load" causality="output" variability="continuous">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="p_nozzle_right" valueReference="46" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="Q_pilot" valueReference="47" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous">
+    <ScalarVariable name="Q_A" valueReference="47" description="Flow out of port A into the load" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="Q_supply" valueReference="48" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous">
+    <ScalarVariable name="Q_B" valueReference="48" description="Flow out of port B into the load" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="F_magnetic" valueReference="49" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous">
-      <Real unit="N" displayUnit="kgf"/>
+    <ScalarVariable name="Q_pilot" valueReference="49" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="F_pole_1" valueReference="50" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous">
-      <Real unit="N" displayUnit="kgf"/>
+    <ScalarVariable name="Q_supply" valueReference="50" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="F_pole_2" valueReference="51" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous">
+    <ScalarVariable name="F_magnetic" valueReference="51" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="i_magnetic" valueReference="52" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous">
-      <Real unit="A" displayUnit="mA"/>
+    <ScalarVariable name="F_pole_1" valueReference="52" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="F_friction" valueReference="53" description="Coulomb friction force on the spool" causality="output" variability="continuous">
+    <ScalarVariable name="F_pole_2" valueReference="53" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="i_magnetic" valueReference="54" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous">
+      <Real unit="A" displayUnit="mA"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="F_friction" valueReference="55" description="Coulomb friction force on the spool" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="41" dependencies="" dependenciesKind=""/>
-      <Unknown index="42" dependencies="" dependenciesKind=""/>
       <Unknown index="43" dependencies="" dependenciesKind=""/>
-      <Unknown index="44" dependencies="2 3" dependenciesKind="dependent dependent"/>
-      <Unknown index="45" dependencies="2 3" dependenciesKind="dependent dependent"/>
-      <Unknown index="46" dependencies="2 3 4" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="47" dependencies="2 3 5" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="48" dependencies="2 3" dependenciesKind="dependent dependent"/>
-      <Unknown index="49" dependencies="2 3 4 5" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="" dependenciesKind=""/>
-      <Unknown index="51" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="47" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="48" dependencies="2 3 4" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="49" dependencies="2 3 5" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="50" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="51" dependencies="2 3 4 5" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="52" dependencies="" dependenciesKind=""/>
       <Unknown index="53" dependencies="" dependenciesKind=""/>
-      <Unknown index="54" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="54" dependencies="" dependenciesKind=""/>
+      <Unknown index="55" dependencies="" dependenciesKind=""/>
+      <Unknown index="56" dependencies="2 3" dependenciesKind="dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
@@ -333,6 +339,8 @@
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -349,6 +349,14 @@ impl<M: Model> Simulation<M> {
                 self.time
             )));
         }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + tol {
+                return Err(CallError::new(format!(
+                    "fmi2DoStep: t + h = {} is past stopTime = {stop} set in fmi2SetupExperiment",
+                    t + h
+                )));
+            }
+        }
         let Some(model) = self.model.as_mut() else {
             return Err(CallError::new("fmi2DoStep: model not initialised"));
         };

@@ -35,6 +35,8 @@ pub struct ValveParams {
     pub b: f64,
     pub lock_friction: f64,
     pub v_stick: f64,
+    pub kinetic_ratio: f64,
+    pub v_stribeck: f64,
     pub y_stop: f64,
     pub beta: f64,
     pub v_chamber: f64,
@@ -80,6 +82,8 @@ impl ValveParams {
             b: r(V::spool_damping_b),
             lock_friction: r(V::lock_friction),
             v_stick: r(V::v_stick),
+            kinetic_ratio: r(V::kinetic_ratio),
+            v_stribeck: r(V::v_stribeck),
             y_stop: r(V::spool_stop),
             beta: r(V::bulk_modulus),
             v_chamber: r(V::chamber_volume),
@@ -105,7 +109,12 @@ impl ValveParams {
                 2.0 * self.k_phi() * self.phi_m.powi(2) * self.lg.powi(2)
             ));
         }
-        let derived = [self.k_phi(), self.magnetic_spring(), self.k_nozzle(), self.k_control()];
+        let derived = [
+            self.k_phi(),
+            self.magnetic_spring(),
+            self.k_nozzle(),
+            self.k_control(),
+        ];
         if derived.iter().any(|v| !v.is_finite()) {
             return Err("torque-motor or orifice geometry gives non-finite coefficients".into());
         }

@@ -109,8 +109,10 @@ pub fn back_pressure(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, q_face: f
 /// Fc = lock_friction·A·(p_S − p_T).
 #[inline]
 pub fn friction_force(p: &ValveParams, ps: f64, pt: f64, v: f64) -> f64 {
-    let fc = p.lock_friction * p.a_face * (ps - pt).max(0.0);
-    fc * (v / p.v_stick).tanh()
+    let fs = p.lock_friction * p.a_face * (ps - pt).max(0.0);
+    let z = v / p.v_stribeck;
+    let level = p.kinetic_ratio + (1.0 - p.kinetic_ratio) * (-z * z).exp();
+    fs * level * (v / p.v_stick).tanh()
 }
 
 /// End-stop contact force on the spool (stiff spring plus critical damping when engaged).

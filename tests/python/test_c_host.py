@@ -1,0 +1,289 @@
+"""Proof that any C host can use the FMU: tests/c/host.c.
+
+* The cbindgen header ``hydroservo_fmi2.h`` compiles together with the
+  official ``fmi2Functions.h`` (shipped with fmpy) and every exported FMI 2.0
+  function is assigned to a pointer of its official ``fmi2...TYPE``
+  (``-DTYPECHECK -c``: compile only, nothing is linked).
+* Negative controls show that check can fail: a conflicting prototype, a
+  wrong assignment and a drifted copy of the generated header are all
+  compile errors.
+* The runtime host loads the binary with dlopen/dlsym only, runs a current
+  step and prints y_spool and Q_A, which must equal fmpy's numbers for the
+  same scenario (same binary, same inputs).
+"""
+
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+
+import pytest
+
+from conftest import FMU_DIR, MA, new_slave
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+HOST_C = REPO / "tests" / "c" / "host.c"
+
+FMI2_COMMON = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+]
+FMI2_COSIM = [
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+]
+FMI2_ALL = FMI2_COMMON + FMI2_COSIM
+
+CFLAGS = ["-std=c11", "-Wall", "-Wextra", "-pedantic", "-Werror"]
+
+N_STEPS = 300
+H = 1e-3
+K_STEP = 100  # i_diff = 10 mA from t = 0.1 s
+I_STEP = 10 * MA
+
+
+@pytest.fixture(scope="session")
+def gcc():
+    path = shutil.which("gcc")
+    if path is None:
+        pytest.fail("gcc not found on PATH (needed to prove a C host works)")
+    return path
+
+
+@pytest.fixture(scope="session")
+def fmpy_c_code():
+    import fmpy
+
+    d = pathlib.Path(os.path.dirname(fmpy.__file__)) / "c-code"
+    return d
+
+
+@pytest.fixture(scope="session")
+def include_dir():
+    d = FMU_DIR / "include"
+    if not (d / "hydroservo_fmi2.h").exists():
+        pytest.fail(f"{d / 'hydroservo_fmi2.h'} missing: the cbindgen header is not in the FMU dir")
+    return d
+
+
+@pytest.fixture(scope="session")
+def servo_lib(servo_unzipped, servo_md):
+    """The binary fmpy loads: the one inside ServoValve.fmu."""
+    lib = pathlib.Path(servo_unzipped, "binaries", "linux64", servo_md.coSimulation.modelIdentifier + ".so")
+    assert lib.is_file(), lib
+    return lib
+
+
+def compile_c(gcc, args, cwd):
+    return subprocess.run([gcc, *args], cwd=cwd, capture_output=True, text=True, timeout=120)
+
+
+def includes(fmpy_c_code, include_dir):
+    # the header's directory first: a test may put a modified copy in front
+    return [f"-I{include_dir}", f"-I{fmpy_c_code}"]
+
+
+# ---------------------------------------------------------------- compile-time checks
+
+
+def test_fmpy_ships_the_official_headers(fmpy_c_code):
+    for h in ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"):
+        assert (fmpy_c_code / h).is_file(), f"{h} not in {fmpy_c_code}"
+    text = (fmpy_c_code / "fmi2Functions.h").read_text()
+    assert "fmi2GetRealTYPE" in text and "fmi2DoStepTYPE" in text
+
+
+def test_header_includes_official_fmi2Functions(include_dir):
+    text = (include_dir / "hydroservo_fmi2.h").read_text()
+    assert re.search(r'#include\s+"fmi2Functions\.h"', text)
+    for name in FMI2_ALL:
+        assert re.search(rf"\b{name}\s*\(", text), f"{name} not declared in hydroservo_fmi2.h"
+
+
+def test_host_checks_every_exported_function(servo_lib):
+    """host.c assigns each FMI 2.0 function to its official type, and the
+    library exports exactly these fmi2 functions (none unchecked)."""
+    src = HOST_C.read_text()
+    tc = src[src.index("#ifdef TYPECHECK") : src.index("#else /* the runtime host */")]
+    for name in FMI2_ALL:
+        assert re.search(rf"\b{name}TYPE\s*\*\s*\w+\s*=\s*{name}\s*;", tc), f"no type check of {name}"
+        assert re.search(rf"LOAD\(\w+,\s*{name}\)", src), f"runtime host does not load {name}"
+
+    nm = shutil.which("nm")
+    if nm is None:
+        import ctypes
+
+        lib = ctypes.CDLL(str(servo_lib))
+        missing = [n for n in FMI2_ALL if not hasattr(lib, n)]
+        assert not missing, missing
+        return
+    out = subprocess.run([nm, "-D", "--defined-only", str(servo_lib)], capture_output=True, text=True, check=True)
+    exported = {line.split()[-1] for line in out.stdout.splitlines() if line.split() and line.split()[-1].startswith("fmi2")}
+    assert exported == set(FMI2_ALL), (
+        f"exported but not checked: {sorted(exported - set(FMI2_ALL))}; "
+        f"checked but not exported: {sorted(set(FMI2_ALL) - exported)}"
+    )
+
+
+def test_typecheck_compiles(gcc, fmpy_c_code, include_dir, tmp_path):
+    obj = tmp_path / "typecheck.o"
+    r = compile_c(gcc, [*CFLAGS, *includes(fmpy_c_code, include_dir), "-DTYPECHECK", "-c", str(HOST_C), "-o", str(obj)], tmp_path)
+    assert r.returncode == 0, f"type check failed:\n{r.stderr}"
+    assert obj.is_file()
+    nm = shutil.which("nm")
+    if nm:
+        # every function really was referenced by the check (left undefined: nothing linked)
+        out = subprocess.run([nm, "-u", str(obj)], capture_output=True, text=True, check=True)
+        undefined = {line.split()[-1] for line in out.stdout.splitlines() if line.strip()}
+        assert set(FMI2_ALL) <= undefined, sorted(set(FMI2_ALL) - undefined)
+
+
+def test_typecheck_negative_control_conflicting_prototype(gcc, fmpy_c_code, tmp_path):
+    bad = tmp_path / "bad_prototype.c"
+    bad.write_text('#include "fmi2Functions.h"\nint fmi2GetReal(void *c, int n);\n')
+    r = compile_c(gcc, [*CFLAGS, f"-I{fmpy_c_code}", "-c", str(bad), "-o", str(tmp_path / "bad.o")], tmp_path)
+    assert r.returncode != 0, "a prototype conflicting with fmi2Functions.h compiled"
+    assert "conflicting types" in r.stderr, r.stderr
+
+
+def test_typecheck_negative_control_wrong_assignment(gcc, fmpy_c_code, include_dir, tmp_path):
+    r = compile_c(
+        gcc,
+        [*CFLAGS, *includes(fmpy_c_code, include_dir), "-DTYPECHECK", "-DTYPECHECK_MUST_FAIL", "-c", str(HOST_C), "-o", str(tmp_path / "x.o")],
+        tmp_path,
+    )
+    assert r.returncode != 0, "assigning fmi2SetReal to an fmi2GetRealTYPE* compiled"
+    assert "incompatible pointer type" in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize(
+    "name,pattern,replacement",
+    [
+        # size_t nvr -> int nvr
+        ("fmi2GetReal", r"(fmi2Status fmi2GetReal\(fmi2Component c,\s*const fmi2ValueReference \*vr,\s*)size_t(\s+nvr)", r"\1int\2"),
+        # fmi2Boolean -> int* for the last argument
+        ("fmi2DoStep", r"fmi2Boolean(\s+noSetFMUStatePriorToCurrentPoint)", r"int *\1"),
+        # void -> fmi2Status return type
+        ("fmi2FreeInstance", r"\bvoid(\s+fmi2FreeInstance\()", r"fmi2Status\1"),
+    ],
+    ids=["GetReal-nvr-int", "DoStep-last-arg", "FreeInstance-return"],
+)
+def test_typecheck_negative_control_drifted_header(name, pattern, replacement, gcc, fmpy_c_code, include_dir, tmp_path):
+    """A copy of the generated header with one prototype changed must not compile."""
+    text = (include_dir / "hydroservo_fmi2.h").read_text()
+    drifted, n = re.subn(pattern, replacement, text)
+    assert n == 1, f"could not find the {name} prototype to alter"
+    d = tmp_path / "drifted"
+    d.mkdir()
+    (d / "hydroservo_fmi2.h").write_text(drifted)
+    r = compile_c(gcc, [*CFLAGS, *includes(fmpy_c_code, d), "-DTYPECHECK", "-c", str(HOST_C), "-o", str(tmp_path / "x.o")], tmp_path)
+    assert r.returncode != 0, f"a drifted {name} prototype compiled"
+    assert "conflicting types" in r.stderr or "incompatible" in r.stderr, r.stderr
+
+
+# ---------------------------------------------------------------- the runtime host
+
+
+@pytest.fixture(scope="session")
+def host_exe(gcc, fmpy_c_code, include_dir, tmp_path_factory):
+    d = tmp_path_factory.mktemp("chost")
+    exe = d / "host"
+    r = compile_c(gcc, [*CFLAGS, *includes(fmpy_c_code, include_dir), str(HOST_C), "-o", str(exe), "-ldl"], d)
+    assert r.returncode == 0, f"host.c does not build:\n{r.stderr}"
+    return exe
+
+
+def test_host_is_not_linked_against_the_fmu(host_exe):
+    readelf = shutil.which("readelf")
+    if readelf is None:
+        pytest.skip("readelf not available")
+    out = subprocess.run([readelf, "-d", str(host_exe)], capture_output=True, text=True, check=True).stdout
+    needed = re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]", out)
+    assert needed, out
+    assert not [n for n in needed if "ServoValve" in n or "hydroservo" in n], needed
+
+
+def fmpy_reference(servo_md, servo_unzipped, vr):
+    s = new_slave(servo_md, servo_unzipped, name="pyhost")
+    try:
+        s.setupExperiment(startTime=0.0, stopTime=0.3)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        rows = []
+        for k in range(N_STEPS):
+            if k == K_STEP:
+                s.setReal([vr["i_diff"]], [I_STEP])
+            s.doStep(k * H, H)
+            rows.append(tuple(s.getReal([vr["y_spool"], vr["Q_A"]])))
+        s.terminate()
+        return rows
+    finally:
+        s.freeInstance()
+
+
+def test_c_host_reproduces_fmpy(host_exe, servo_lib, servo_md, servo_unzipped, servo_vr):
+    vr = servo_vr
+    uri = pathlib.Path(servo_unzipped, "resources").as_uri()
+    r = subprocess.run(
+        [str(host_exe), str(servo_lib), servo_md.guid, uri, str(vr["i_diff"]), str(vr["y_spool"]), str(vr["Q_A"])],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert r.returncode == 0, f"host exited {r.returncode}\nstdout:\n{r.stdout[-3000:]}\nstderr:\n{r.stderr}"
+    lines = r.stdout.splitlines()
+    assert "symbols 34" in lines
+    assert "version 2.0" in lines
+    assert "platform default" in lines
+    assert lines[-1] == "done"
+    # the refused doStep came back through the variadic logger, formatted
+    assert any(
+        ln.startswith("log [chost|3|logStatusError] fmi2DoStep: currentCommunicationPoint = 1") for ln in lines
+    ), r.stdout[:2000]
+
+    steps = [tuple(map(float, ln.split()[1:])) for ln in lines if ln.startswith("step ")]
+    assert len(steps) == N_STEPS
+    (final,) = [tuple(map(float, ln.split()[1:])) for ln in lines if ln.startswith("final ")]
+
+    ref = fmpy_reference(servo_md, servo_unzipped, vr)
+    y_ref, q_ref = ref[-1]
+    assert y_ref > 1e-5 and q_ref > 0, "the 10 mA step must open the valve"
+    assert final[0] == pytest.approx(y_ref, rel=1e-9, abs=0)
+    assert final[1] == pytest.approx(q_ref, rel=1e-9, abs=0)
+    # the whole trajectory (printed with %.17g, so exact round trip)
+    for k, ((t, y, q), (yr, qr)) in enumerate(zip(steps, ref)):
+        assert t == pytest.approx((k + 1) * H, rel=1e-12)
+        assert y == pytest.approx(yr, rel=1e-9, abs=1e-300), f"step {k}"
+        assert q == pytest.approx(qr, rel=1e-9, abs=1e-300), f"step {k}"
+    assert [s[1:] for s in steps] == ref, "same binary, same inputs: expected identical numbers"
