@@ -122,3 +122,138 @@ mod tests {
         assert!((smooth_opening(0.0, 2e-6) - 1e-6).abs() < 1e-18);
     }
 }
+
+/// A node fed from `ps` through a turbulent restriction (`ka`·√(2Δp/ρ)
+/// factor already in `ka`: Q = ka·S(ps − p)) and drained to `pt` through
+/// either a turbulent (`Law::Turbulent(kb)`: kb·S(p − pt)) or a laminar
+/// (`Law::Laminar(g)`: g·(p − pt)) restriction, with `q_out` leaving the node
+/// by displacement (incompressible continuity: inflow − drain = q_out).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Drain {
+    Turbulent(f64),
+    Laminar(f64),
+}
+
+/// Pressure of such a node, and whether it was clamped at `p_floor`
+/// (cavitation). The residual is strictly decreasing in p, so the root is
+/// unique: closed form in the normal regime (both Δp ≥ δ), safeguarded
+/// Newton otherwise.
+pub fn node_pressure(
+    ka: f64,
+    drain: Drain,
+    ps: f64,
+    pt: f64,
+    q_out: f64,
+    delta: f64,
+    p_floor: f64,
+) -> (f64, bool) {
+    let span = (ps - pt).max(0.0);
+    // closed form for the exact √ law, s = √(ps − p)
+    let guess = match drain {
+        Drain::Turbulent(kb) => {
+            // ka·w = kb·u + q, u² + w² = span, u = √(p − pt)
+            let den = ka * ka + kb * kb;
+            let disc = den * span - q_out * q_out;
+            if den > 0.0 && disc >= 0.0 {
+                let u = (-kb * q_out + ka * disc.sqrt()) / den;
+                (u >= 0.0).then(|| pt + u * u)
+            } else {
+                None
+            }
+        }
+        Drain::Laminar(g) => {
+            // ka·s − g·(span − s²) = q  →  g s² + ka s − (g·span + q) = 0
+            let s = if g > 0.0 {
+                let disc = ka * ka + 4.0 * g * (g * span + q_out);
+                (disc >= 0.0).then(|| (-ka + disc.sqrt()) / (2.0 * g))
+            } else if ka > 0.0 {
+                Some(q_out / ka)
+            } else {
+                None
+            };
+            s.filter(|s| *s >= 0.0).map(|s| ps - s * s)
+        }
+    };
+    let drain_flow = |p: f64| match drain {
+        Drain::Turbulent(kb) => kb * signed_sqrt_reg(p - pt, delta),
+        Drain::Laminar(g) => g * (p - pt),
+    };
+    let drain_slope = |p: f64| match drain {
+        Drain::Turbulent(kb) => kb * signed_sqrt_reg_deriv(p - pt, delta),
+        Drain::Laminar(g) => g,
+    };
+    if let Some(p) = guess {
+        let laminar = matches!(drain, Drain::Laminar(_));
+        if ps - p >= delta && (laminar || p - pt >= delta) {
+            return if p < p_floor {
+                (p_floor, true)
+            } else {
+                (p, false)
+            };
+        }
+    }
+    let f = |p: f64| ka * signed_sqrt_reg(ps - p, delta) - drain_flow(p) - q_out;
+    let (mut lo, mut hi) = (
+        pt.min(ps) - 10.0 * span - 1e6,
+        ps.max(pt) + 10.0 * span + 1e6,
+    );
+    let mut p = guess.unwrap_or(0.5 * (ps + pt)).clamp(lo, hi);
+    let mut r = f(p);
+    for _ in 0..100 {
+        if r > 0.0 {
+            lo = p;
+        } else {
+            hi = p;
+        }
+        let d = -ka * signed_sqrt_reg_deriv(ps - p, delta) - drain_slope(p);
+        let mut next = if d < 0.0 { p - r / d } else { 0.5 * (lo + hi) };
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+        }
+        let mut r_next = f(next);
+        // Newton that does not halve the residual (the √ kink at Δp = 0) → bisect
+        if r_next.abs() > 0.5 * r.abs() {
+            next = 0.5 * (lo + hi);
+            r_next = f(next);
+        }
+        let done = (next - p).abs() <= 1e-13 * span.max(1.0) + 1e-10 || r_next == 0.0;
+        p = next;
+        r = r_next;
+        if done {
+            break;
+        }
+    }
+    if p < p_floor {
+        (p_floor, true)
+    } else {
+        (p, false)
+    }
+}
+
+#[cfg(test)]
+mod node_tests {
+    use super::*;
+
+    #[test]
+    fn node_pressure_satisfies_continuity_in_every_regime() {
+        let (ps, pt, d) = (5e5, 0.0, 1e3);
+        for drain in [Drain::Turbulent(2e-6), Drain::Laminar(3e-11)] {
+            for q in [-2e-4, -1e-5, 0.0, 1e-6, 5e-6] {
+                let (p, clamped) = node_pressure(1e-8 * 300.0, drain, ps, pt, q, d, -1.01325e5);
+                let drain_q = match drain {
+                    Drain::Turbulent(kb) => kb * signed_sqrt_reg(p - pt, d),
+                    Drain::Laminar(g) => g * (p - pt),
+                };
+                let res = 3e-6 * signed_sqrt_reg(ps - p, d) - drain_q - q;
+                if !clamped {
+                    assert!(res.abs() < 1e-12, "{drain:?} q {q}: residual {res}, p {p}");
+                } else {
+                    assert!(
+                        res < 0.0,
+                        "a clamp means the demand exceeds what the node can give"
+                    );
+                }
+            }
+        }
+    }
+}

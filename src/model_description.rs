@@ -50,6 +50,7 @@ fn num(v: f64) -> String {
 fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Local => "local",
@@ -213,7 +214,18 @@ pub fn model_description<M: Model>() -> String {
     }
     let _ = writeln!(x, "    </Outputs>");
     let _ = writeln!(x, "    <InitialUnknowns>");
-    for (i, _) in &outputs {
+    let initial: Vec<usize> = table
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            )
+        })
+        .map(|(i, _)| i)
+        .collect();
+    for i in &initial {
         let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
     }
     let _ = writeln!(x, "    </InitialUnknowns>");

@@ -220,6 +220,42 @@ pub const UNITS: &[UnitDef] = &[
         rad: 0,
         display: &[],
     },
+    UnitDef {
+        name: "N/m3",
+        kg: 1,
+        m: -2,
+        s: -2,
+        a: 0,
+        rad: 0,
+        display: &[("kgf/cm3", KGF / (CM * CM * CM))],
+    },
+    UnitDef {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        a: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "Pa/m",
+        kg: 1,
+        m: -2,
+        s: -2,
+        a: 0,
+        rad: 0,
+        display: &[("kgf/cm2/cm", KGF_PER_CM2 / CM)],
+    },
+    UnitDef {
+        name: "m3/(s.Pa)",
+        kg: -1,
+        m: 4,
+        s: 1,
+        a: 0,
+        rad: 0,
+        display: &[],
+    },
 ];
 
 /// Look up a unit definition by name.

@@ -10,6 +10,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
+    /// Computed from the parameters at initialisation (calibrations).
+    CalculatedParameter,
     Input,
     Output,
     Local,
@@ -113,7 +115,9 @@ impl Var {
     pub fn initial(&self) -> Initial {
         match self.causality {
             Causality::Parameter | Causality::Input => Initial::Exact,
-            Causality::Output | Causality::Local => Initial::Calculated,
+            Causality::Output | Causality::Local | Causality::CalculatedParameter => {
+                Initial::Calculated
+            }
         }
     }
 

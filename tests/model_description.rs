@@ -56,6 +56,14 @@ fn tables_are_consistent() {
                 m.name,
                 v.name
             );
+            if v.causality == Causality::CalculatedParameter {
+                assert_eq!(
+                    v.variability,
+                    hydroservo::variables::Variability::Fixed,
+                    "{}",
+                    v.name
+                );
+            }
             if !v.display_unit.is_empty() {
                 let u = unit(v.unit).unwrap_or_else(|| panic!("unit {} undefined", v.unit));
                 assert!(
@@ -137,7 +145,12 @@ fn xml_declares_units_display_units_and_exact_structure() {
             .nth(1)
             .and_then(|s| s.split("</InitialUnknowns>").next())
             .unwrap_or("");
-        assert_eq!(init.matches("<Unknown").count(), outputs);
+        let calculated = m
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::CalculatedParameter)
+            .count();
+        assert_eq!(init.matches("<Unknown").count(), outputs + calculated);
         assert!(xml.contains("canHandleVariableCommunicationStepSize=\"true\""));
         assert!(xml.contains("canGetAndSetFMUstate=\"true\""));
         assert!(xml.contains("canSerializeFMUstate=\"true\""));

@@ -52,6 +52,10 @@ pub fn index_html(entry: &ModelEntry) -> String {
     for (title, c) in [
         ("Inputs", Causality::Input),
         ("Parameters", Causality::Parameter),
+        (
+            "Calculated parameters (calibrated at initialisation)",
+            Causality::CalculatedParameter,
+        ),
         ("Outputs", Causality::Output),
     ] {
         sections.push_str(&format!(

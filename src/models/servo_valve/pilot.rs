@@ -2,7 +2,7 @@
 //! back-pressure forces (29) and the spool (30) of Oshima & Kanai (1958).
 
 use super::params::{ValveParams, DP_REG, STOP_STIFFNESS};
-use crate::hydraulics::{signed_sqrt_reg, signed_sqrt_reg_deriv, smooth_opening};
+use crate::hydraulics::{node_pressure, signed_sqrt_reg, smooth_opening, Drain};
 use crate::units::P_ATM;
 
 /// Smallest geometric gap kept open by surface roughness [m].
@@ -44,65 +44,19 @@ pub fn side_flows(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, p0: f64) -> 
 
 /// Incompressible back pressure of one side: solves continuity (28)
 /// Q0(p0) = Q1(p0) + q_face, with q_face the face displacement flow (A·ẏ on
-/// the left, −A·ẏ on the right). The residual is strictly decreasing in p0, so
-/// the root is unique; a closed-form guess (exact for the unregularised laws)
-/// is refined by safeguarded Newton. Below absolute vacuum the oil cavitates:
-/// the pressure is clamped there (returns `true` as second value).
+/// the left, −A·ẏ on the right). Below absolute vacuum the oil cavitates: the
+/// pressure is clamped there (returns `true` as second value).
 pub fn back_pressure(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, q_face: f64) -> (f64, bool) {
     let c = (2.0 / p.rho).sqrt();
-    let (ka, kb) = (a.control * c, a.nozzle * c);
-    let span = (ps - pt).max(0.0);
-    // closed form for ka·√(ps − p) = kb·√(p − pt) + q: u = √(p − pt)
-    let s2 = span;
-    let disc = (ka * ka + kb * kb) * s2 - q_face * q_face;
-    let mut pr = if disc >= 0.0 && ka * ka + kb * kb > 0.0 {
-        let u = (-kb * q_face + ka * disc.sqrt()) / (ka * ka + kb * kb);
-        if u >= 0.0 {
-            pt + u * u
-        } else {
-            pt
-        }
-    } else if q_face > 0.0 {
-        pt
-    } else {
-        ps
-    };
-    // exact when both orifices are outside the regularised band (the normal case)
-    if ps - pr >= DP_REG && pr - pt >= DP_REG {
-        return (pr, false);
-    }
-    let f = |pr: f64| {
-        ka * signed_sqrt_reg(ps - pr, DP_REG) - kb * signed_sqrt_reg(pr - pt, DP_REG) - q_face
-    };
-    // bracket for safeguarding
-    let (mut lo, mut hi) = (
-        pt.min(ps) - 10.0 * span - 1e6,
-        ps.max(pt) + 10.0 * span + 1e6,
-    );
-    for _ in 0..40 {
-        let r = f(pr);
-        if r > 0.0 {
-            lo = pr;
-        } else {
-            hi = pr;
-        }
-        let d = -ka * signed_sqrt_reg_deriv(ps - pr, DP_REG)
-            - kb * signed_sqrt_reg_deriv(pr - pt, DP_REG);
-        let mut next = if d < 0.0 { pr - r / d } else { 0.5 * (lo + hi) };
-        if !(next > lo && next < hi) {
-            next = 0.5 * (lo + hi);
-        }
-        let done = (next - pr).abs() <= 1e-12 * span.max(1.0) + 1e-9;
-        pr = next;
-        if done {
-            break;
-        }
-    }
-    if pr < -P_ATM {
-        (-P_ATM, true)
-    } else {
-        (pr, false)
-    }
+    node_pressure(
+        a.control * c,
+        Drain::Turbulent(a.nozzle * c),
+        ps,
+        pt,
+        q_face,
+        DP_REG,
+        -P_ATM,
+    )
 }
 
 /// Coulomb (hydraulic-lock) friction on the spool, regularised: F = Fc·tanh(v/v_s),

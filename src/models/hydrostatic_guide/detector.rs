@@ -1,0 +1,92 @@
+//! Detector: fixed orifice ① feeding the nozzle ② (eqs. (1), (2)), the
+//! opposite face fed through ①′ and drained through ②′ (eqs. (8), (9)), and
+//! the spool with its two centring springs (eqs. (10), (11)).
+
+use super::params::GuideParams;
+use super::variables::P_VACUUM;
+use crate::hydraulics::{node_pressure, Drain};
+use std::f64::consts::PI;
+
+/// Regularisation band of the √Δp laws [Pa].
+pub const DP_REG: f64 = 100.0;
+/// Stiffness of the spool end stops [N/m].
+pub const STOP_STIFFNESS: f64 = 1e8;
+
+/// Orifice ① coefficient: Q1 = k·√(Ps − P2), k = α1·(π/4)·d1²·√(2/ρ), eq. (1).
+pub fn k_orifice_1(p: &GuideParams) -> f64 {
+    p.alpha1 * PI / 4.0 * p.d1 * p.d1 * (2.0 / p.rho).sqrt()
+}
+
+/// Orifice ①′ coefficient (diameter d1′).
+pub fn k_orifice_1p(p: &GuideParams) -> f64 {
+    p.alpha1 * PI / 4.0 * p.d1p * p.d1p * (2.0 / p.rho).sqrt()
+}
+
+/// Restrictor ②′: an orifice of width π·d2′ and gap X′, eq. (9).
+pub fn k_restrictor_2p(p: &GuideParams) -> f64 {
+    p.alpha2 * PI * p.d2p * p.xp * (2.0 / p.rho).sqrt()
+}
+
+/// Nozzle land conductance: Q2 = πX³·P2 / (6η·ln(R20/R2i)), eq. (2).
+pub fn nozzle_conductance(p: &GuideParams, gap: f64) -> f64 {
+    let x = gap.max(0.0);
+    PI * x * x * x / (6.0 * p.eta * (p.r20 / p.r2i).ln())
+}
+
+/// P2 for nozzle gap `gap` and face displacement flow `q_face` = A1·ẏ (eqs. (1), (2), (5), (10)).
+pub fn left_pressure(p: &GuideParams, ps: f64, gap: f64, q_face: f64) -> (f64, bool) {
+    node_pressure(
+        k_orifice_1(p),
+        Drain::Laminar(nozzle_conductance(p, gap)),
+        ps,
+        0.0,
+        q_face,
+        DP_REG,
+        P_VACUUM,
+    )
+}
+
+/// P2′ for face displacement flow `q_face` = −A1·ẏ (eqs. (8), (9), (10)).
+pub fn right_pressure(p: &GuideParams, ps: f64, q_face: f64) -> (f64, bool) {
+    node_pressure(
+        k_orifice_1p(p),
+        Drain::Turbulent(k_restrictor_2p(p)),
+        ps,
+        0.0,
+        q_face,
+        DP_REG,
+        P_VACUUM,
+    )
+}
+
+/// Incompressible face pressures (P2, P2′, cavitating) for spool velocity `v`,
+/// including the optional laminar leakage between the chambers.
+pub fn face_pressures(p: &GuideParams, ps: f64, gap: f64, v: f64) -> (f64, f64, bool) {
+    let q = p.a1 * v;
+    let (mut p2, mut c2) = left_pressure(p, ps, gap, q);
+    let (mut p2b, mut c2b) = right_pressure(p, ps, -q);
+    if p.leakage > 0.0 {
+        for _ in 0..4 {
+            let leak = p.leakage * (p2 - p2b);
+            (p2, c2) = left_pressure(p, ps, gap, q + leak);
+            (p2b, c2b) = right_pressure(p, ps, -q - leak);
+        }
+    }
+    (p2, p2b, c2 || c2b)
+}
+
+/// Spool acceleration, eq. (11): ms·ÿ = A1·(P2 − P2′) − 2k·y − preload − stops.
+pub fn spool_acceleration(p: &GuideParams, p2: f64, p2b: f64, y: f64, v: f64) -> f64 {
+    let mut f = p.a1 * (p2 - p2b) - 2.0 * p.k * y - p.preload;
+    let pen = y.abs() - p.y_stop;
+    if pen > 0.0 {
+        let c = 2.0 * (STOP_STIFFNESS * p.ms).sqrt();
+        let stop = -y.signum() * STOP_STIFFNESS * pen - c * v;
+        f += if y > 0.0 {
+            stop.min(0.0)
+        } else {
+            stop.max(0.0)
+        };
+    }
+    f / p.ms
+}

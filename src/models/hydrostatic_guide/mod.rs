@@ -1,0 +1,343 @@
+//! HydrostaticGuide: the servo-controlled externally pressurised guide
+//! surface of Takeshita, Katsuki & Komori (1964), nonlinear.
+//!
+//! State (7): table height h (from the operating point) and velocity, spool
+//! displacement y and velocity, and the pressures P2, P2′, P3 (states only when
+//! `compressible`; otherwise solved from continuity at every evaluation).
+
+pub mod coefficients;
+pub mod detector;
+pub mod pad;
+pub mod params;
+pub mod variables;
+
+use crate::model::{Event, Model};
+use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
+use crate::variables::Store;
+use nalgebra::SVector;
+use params::GuideParams;
+use serde::{Deserialize, Serialize};
+pub use variables::{G, VARIABLES};
+use variables::{H_CONTACT, P_VACUUM};
+
+pub const N: usize = 7;
+type State = SVector<f64, N>;
+
+/// Scale of each state for the absolute tolerance.
+const STATE_SCALE: [f64; N] = [1e-5, 1e-3, 1e-4, 1e-3, 1e5, 1e5, 1e5];
+
+/// Inputs held over a communication step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    pub z_ref: f64,
+    pub w_guide: f64,
+    pub f_ext: f64,
+    pub x_cam: f64,
+    pub ps: f64,
+}
+
+impl Inputs {
+    pub fn from_store(s: &Store) -> Self {
+        let r = |v: G| s.real(v as u32);
+        Inputs {
+            z_ref: r(G::z_ref),
+            w_guide: r(G::w_guide),
+            f_ext: r(G::F_ext),
+            x_cam: r(G::x_cam),
+            ps: r(G::p_S),
+        }
+    }
+}
+
+/// Nozzle-flapper gap X: closed loop X0 + (h − z_ref) (the straight surface
+/// senses the table, Fig. 2); open loop X0 − x_cam (Fig. 1, the cam).
+#[inline]
+pub fn nozzle_gap(p: &GuideParams, u: &Inputs, h: f64) -> f64 {
+    if p.closed_loop {
+        p.x0 + (h - u.z_ref)
+    } else {
+        p.x0 - u.x_cam
+    }
+}
+
+/// Film thickness H = H0 + h − w.
+#[inline]
+pub fn film(p: &GuideParams, u: &Inputs, h: f64) -> f64 {
+    p.h0 + h - u.w_guide
+}
+
+/// Pressures (P2, P2′, P3, cavitating) for state `x`.
+#[inline]
+pub fn pressures(p: &GuideParams, u: &Inputs, x: &State) -> (f64, f64, f64, bool) {
+    if p.compressible {
+        let c = x[4] <= P_VACUUM || x[5] <= P_VACUUM || x[6] <= P_VACUUM;
+        return (
+            x[4].max(P_VACUUM),
+            x[5].max(P_VACUUM),
+            x[6].max(P_VACUUM),
+            c,
+        );
+    }
+    let gap = nozzle_gap(p, u, x[0]);
+    let (p2, p2b, c1) = detector::face_pressures(p, u.ps, gap, x[3]);
+    let (p3, c2) = pad::pocket_pressure(p, u.ps, x[2], film(p, u, x[0]), x[1]);
+    (p2, p2b, p3, c1 || c2)
+}
+
+/// The right-hand side for one communication step.
+pub struct GuideOde<'a> {
+    pub p: &'a GuideParams,
+    pub u: Inputs,
+}
+
+impl OdeSystem<N> for GuideOde<'_> {
+    #[inline]
+    fn rhs(&self, _t: f64, x: &State) -> State {
+        let (p, u) = (self.p, &self.u);
+        let (p2, p2b, p3, _) = pressures(p, u, x);
+        let hf = film(p, u, x[0]);
+        let mut dx = State::zeros();
+        dx[0] = x[1];
+        dx[1] = pad::table_acceleration(p, hf, p3, x[1], u.f_ext);
+        dx[2] = x[3];
+        dx[3] = detector::spool_acceleration(p, p2, p2b, x[2], x[3]);
+        if p.compressible {
+            let gap = nozzle_gap(p, u, x[0]);
+            let q1 = detector::k_orifice_1(p)
+                * crate::hydraulics::signed_sqrt_reg(u.ps - p2, detector::DP_REG);
+            let q2 = detector::nozzle_conductance(p, gap) * p2;
+            let q1b = detector::k_orifice_1p(p)
+                * crate::hydraulics::signed_sqrt_reg(u.ps - p2b, detector::DP_REG);
+            let q2b = detector::k_restrictor_2p(p)
+                * crate::hydraulics::signed_sqrt_reg(p2b, detector::DP_REG);
+            let leak = p.leakage * (p2 - p2b);
+            let q3 = pad::port_flow(p, u.ps, x[2], p3);
+            let q4 = pad::film_flow(p, hf, p3);
+            let ks = p.beta / p.v_spool;
+            let kp = p.beta / p.v_pocket;
+            let rates = [
+                ks * (q1 - q2 - p.a1 * x[3] - leak),
+                ks * (q1b - q2b + p.a1 * x[3] + leak),
+                kp * (q3 - q4 - p.a4() * x[1]),
+            ];
+            for (k, r) in rates.into_iter().enumerate() {
+                // cavitation: a pressure at absolute vacuum cannot fall further
+                dx[4 + k] = if x[4 + k] <= P_VACUUM && r < 0.0 {
+                    0.0
+                } else {
+                    r
+                };
+            }
+        }
+        dx
+    }
+}
+
+/// Physical events reported once per transition.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct EventFlags {
+    touchdown: bool,
+    lift_off: bool,
+    spool_at_stop: bool,
+    port_closed: bool,
+    cavitating: bool,
+}
+
+/// One HydrostaticGuide instance after initialisation.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct HydrostaticGuide {
+    pub params: GuideParams,
+    x: [f64; N],
+    solver: Rodas4,
+    flags: EventFlags,
+}
+
+impl HydrostaticGuide {
+    pub fn state(&self) -> State {
+        State::from_column_slice(&self.x)
+    }
+
+    fn options(&self) -> SolverOptions<N> {
+        let mut abs_tol = [0.0; N];
+        for (a, s) in abs_tol.iter_mut().zip(STATE_SCALE) {
+            *a = self.params.rel_tol * s;
+        }
+        SolverOptions {
+            rel_tol: self.params.rel_tol,
+            abs_tol,
+            h_max: 1e-2,
+            h_min: 1e-14,
+            max_steps_per_call: 2_000_000,
+        }
+    }
+
+    /// Steady state for the inputs: Newton on the two force balances (table,
+    /// spool) with zero velocities, from the calibrated operating point.
+    pub fn steady_state(p: &GuideParams, u: &Inputs) -> State {
+        let mut x = State::zeros();
+        x[0] = if p.closed_loop { u.z_ref } else { u.w_guide };
+        let ode = GuideOde { p, u: *u };
+        let pinc = GuideParams {
+            compressible: false,
+            ..*p
+        };
+        let ode_inc = GuideOde { p: &pinc, u: *u };
+        for _ in 0..50 {
+            let f = ode_inc.rhs(0.0, &x);
+            let r = nalgebra::Vector2::new(f[1], f[3]);
+            if r.norm() < 1e-12 {
+                break;
+            }
+            let mut j = nalgebra::Matrix2::zeros();
+            for (c, k) in [(0usize, 0usize), (1, 2)] {
+                let e = 1e-9;
+                let mut xp = x;
+                xp[k] += e;
+                let fp = ode_inc.rhs(0.0, &xp);
+                j[(0, c)] = (fp[1] - f[1]) / e;
+                j[(1, c)] = (fp[3] - f[3]) / e;
+            }
+            let Some(d) = j.lu().solve(&(-r)) else { break };
+            // keep Newton inside the physical range (film open, spool in its bore)
+            x[0] += d[0].clamp(-20e-6, 20e-6);
+            x[2] += d[1].clamp(-0.2e-3, 0.2e-3);
+        }
+        let _ = ode;
+        let (p2, p2b, p3, _) = pressures(&pinc, u, &x);
+        x[4] = p2;
+        x[5] = p2b;
+        x[6] = p3;
+        x
+    }
+}
+
+impl Model for HydrostaticGuide {
+    const NAME: &'static str = "HydrostaticGuide";
+    const DESCRIPTION: &'static str = "Servo-controlled externally pressurised guide surface (Takeshita, Katsuki & Komori 1964): nozzle-flapper detector, oil-film control valve and pocketed hydrostatic pad under a machine-tool table";
+    const VARIABLES: &'static [crate::variables::Var] = VARIABLES;
+    const STOP_TIME: f64 = 2.0;
+    const STEP_SIZE: f64 = 1e-3;
+    const DOC_HTML: &'static str = include_str!("doc.html");
+
+    fn initialize(store: &Store, _start_time: f64) -> Result<Self, String> {
+        let params = GuideParams::from_store(store)?;
+        let u = Inputs::from_store(store);
+        let x = Self::steady_state(&params, &u);
+        let mut arr = [0.0; N];
+        arr.copy_from_slice(x.as_slice());
+        Ok(HydrostaticGuide {
+            params,
+            x: arr,
+            solver: Rodas4::new(),
+            flags: EventFlags::default(),
+        })
+    }
+
+    fn do_step(
+        &mut self,
+        store: &Store,
+        t: f64,
+        h: f64,
+        events: &mut Vec<Event>,
+    ) -> Result<(), String> {
+        let u = Inputs::from_store(store);
+        let opts = self.options();
+        let ode = GuideOde { p: &self.params, u };
+        let mut x = self.state();
+        self.solver
+            .integrate(&ode, &opts, t, t + h, &mut x)
+            .map_err(|e| e.to_string())?;
+        self.x.copy_from_slice(x.as_slice());
+        self.report_events(&u, t + h, events);
+        Ok(())
+    }
+
+    fn write_outputs(&self, store: &mut Store, _t: f64) {
+        let p = &self.params;
+        let u = Inputs::from_store(store);
+        let x = self.state();
+        let (p2, p2b, p3, _) = pressures(p, &u, &x);
+        let hf = film(p, &u, x[0]);
+        let q3 = pad::port_flow(p, u.ps, x[2], p3);
+        let q1 = detector::k_orifice_1(p)
+            * crate::hydraulics::signed_sqrt_reg(u.ps - p2, detector::DP_REG);
+        let q1b = detector::k_orifice_1p(p)
+            * crate::hydraulics::signed_sqrt_reg(u.ps - p2b, detector::DP_REG);
+        let mut set = |v: G, value: f64| store.set_real(v as u32, value);
+        set(G::P20, p.p20);
+        set(G::P20_prime, p.p20p);
+        set(G::spool_preload, p.preload);
+        set(G::alpha_3, p.alpha3);
+        set(G::kappa, p.kappa);
+        set(G::h_table, x[0]);
+        set(G::v_table, x[1]);
+        set(G::H_film, hf);
+        set(G::x_gap, nozzle_gap(p, &u, x[0]));
+        set(G::y_spool, x[2]);
+        set(G::P_2, p2);
+        set(G::P_2b, p2b);
+        set(G::P_pocket, p3);
+        set(G::Q_supply, q1 + q1b + q3);
+        set(G::Q_port, q3);
+        set(G::Q_film, pad::film_flow(p, hf, p3));
+        set(G::F_support, pad::support_force(p, hf, p3));
+        set(G::straightness_error, x[0] - u.z_ref);
+    }
+
+    fn solver_stats(&self) -> SolverStats {
+        self.solver.stats
+    }
+}
+
+impl HydrostaticGuide {
+    fn report_events(&mut self, u: &Inputs, t: f64, events: &mut Vec<Event>) {
+        let p = self.params;
+        let x = self.state();
+        let hf = film(&p, u, x[0]);
+        let (_, _, p3, cav) = pressures(&p, u, &x);
+        let checks = [
+            (
+                hf <= H_CONTACT,
+                &mut self.flags.touchdown,
+                "film touchdown: the pad rests on the guide",
+                "film re-formed after touchdown",
+            ),
+            (
+                hf > p.h0 && p3 < 0.01 * p.p30,
+                &mut self.flags.lift_off,
+                "lift-off: the pocket pressure no longer carries the table",
+                "film carries the table again",
+            ),
+            (
+                x[2].abs() >= p.y_stop,
+                &mut self.flags.spool_at_stop,
+                "spool at its end stop",
+                "spool left its end stop",
+            ),
+            (
+                p.y0 + x[2] <= 0.0,
+                &mut self.flags.port_closed,
+                "spool closed the ports: no oil to the pocket",
+                "ports open again",
+            ),
+            (
+                cav,
+                &mut self.flags.cavitating,
+                "pressure clamped at absolute vacuum (cavitation)",
+                "cavitation ended",
+            ),
+        ];
+        for (now, flag, on, off) in checks {
+            if now != *flag {
+                events.push(Event::warning(format!(
+                    "t = {t:.6} s: {} (H = {:.2} um, y = {:.1} um, P3 = {:.3} kgf/cm2)",
+                    if now { on } else { off },
+                    hf * 1e6,
+                    x[2] * 1e6,
+                    p3 / crate::units::KGF_PER_CM2
+                )));
+                *flag = now;
+            }
+        }
+    }
+}

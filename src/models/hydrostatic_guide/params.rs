@@ -1,0 +1,134 @@
+//! HydrostaticGuide parameters (Table 1 in SI) and the operating-point
+//! calibration of the free quantities.
+
+use super::detector;
+use super::variables::G;
+use crate::variables::Store;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Parameters after calibration (fixed for a run).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GuideParams {
+    pub closed_loop: bool,
+    pub compressible: bool,
+    pub rel_tol: f64,
+    pub rho: f64,
+    pub eta: f64,
+    pub g: f64,
+    pub d1: f64,
+    pub alpha1: f64,
+    pub r20: f64,
+    pub r2i: f64,
+    pub x0: f64,
+    pub d1p: f64,
+    pub d2p: f64,
+    pub xp: f64,
+    pub alpha2: f64,
+    pub a1: f64,
+    pub k: f64,
+    pub ms: f64,
+    pub leakage: f64,
+    pub y_stop: f64,
+    pub a: f64,
+    pub y0: f64,
+    pub r40: f64,
+    pub r4i: f64,
+    pub h0: f64,
+    pub p30: f64,
+    pub weight: f64,
+    pub mass: f64,
+    pub phi: f64,
+    pub beta: f64,
+    pub v_pocket: f64,
+    pub v_spool: f64,
+    /// Supply pressure the calibration was made at.
+    pub ps_cal: f64,
+    // calibrated
+    pub p20: f64,
+    pub p20p: f64,
+    pub preload: f64,
+    pub alpha3: f64,
+    pub kappa: f64,
+}
+
+impl GuideParams {
+    /// Read Table 1 from the store and calibrate at supply `ps`.
+    pub fn from_store(s: &Store) -> Result<Self, String> {
+        let r = |v: G| s.real(v as u32);
+        let g = r(G::g_paper);
+        let mut p = GuideParams {
+            closed_loop: s.boolean(G::closed_loop as u32),
+            compressible: s.boolean(G::compressible as u32),
+            rel_tol: r(G::rel_tol),
+            rho: r(G::gamma) / g,
+            eta: r(G::eta),
+            g,
+            d1: r(G::d1),
+            alpha1: r(G::alpha_1),
+            r20: r(G::R20),
+            r2i: r(G::R2i),
+            x0: r(G::X0),
+            d1p: r(G::d1_prime),
+            d2p: r(G::d2_prime),
+            xp: r(G::X_prime),
+            alpha2: r(G::alpha_2),
+            a1: r(G::A1),
+            k: r(G::k_spring),
+            ms: r(G::m_spool),
+            leakage: r(G::spool_leakage),
+            y_stop: r(G::spool_stop),
+            a: r(G::a_port),
+            y0: r(G::Y0),
+            r40: r(G::R40),
+            r4i: r(G::R4i),
+            h0: r(G::H0),
+            p30: r(G::P30),
+            weight: r(G::weight_mg),
+            mass: r(G::weight_mg) / g,
+            phi: r(G::phi_lift),
+            beta: r(G::bulk_modulus),
+            v_pocket: r(G::V_pocket),
+            v_spool: r(G::V_spool),
+            ps_cal: r(G::p_S),
+            p20: 0.0,
+            p20p: 0.0,
+            preload: 0.0,
+            alpha3: 0.0,
+            kappa: 0.0,
+        };
+        p.calibrate()?;
+        Ok(p)
+    }
+
+    /// Pocket pad area A4 = π R40² (eq. (25)).
+    pub fn a4(&self) -> f64 {
+        PI * self.r40 * self.r40
+    }
+
+    /// The operating point X0, Y0, H0, P30: detector balances, spool preload,
+    /// port coefficient and κ (docs/hydrostatic_guide.md explains each choice).
+    fn calibrate(&mut self) -> Result<(), String> {
+        let ps = self.ps_cal;
+        if self.p30 >= ps {
+            return Err(format!(
+                "P30 = {} Pa must be below the supply {ps} Pa",
+                self.p30
+            ));
+        }
+        if self.r2i >= self.r20 || self.r4i >= self.r40 {
+            return Err("inner radii must be below the outer radii (R2i < R20, R4i < R40)".into());
+        }
+        self.p20 = detector::left_pressure(self, ps, self.x0, 0.0).0;
+        self.p20p = detector::right_pressure(self, ps, 0.0).0;
+        self.preload = self.a1 * (self.p20 - self.p20p);
+        // Q3(Y0, P30) = Q4(H0, P30)
+        let q4 = super::pad::film_flow(self, self.h0, self.p30);
+        self.alpha3 = q4 / (2.0 * self.a * self.y0 * (2.0 * (ps - self.p30) / self.rho).sqrt());
+        self.kappa = self.weight / (self.a4() * self.p30);
+        if !(self.p20.is_finite() && self.alpha3.is_finite() && self.kappa.is_finite()) {
+            return Err("operating-point calibration failed (non-finite values)".into());
+        }
+        Ok(())
+    }
+}
