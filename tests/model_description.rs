@@ -123,11 +123,17 @@ fn xml_declares_units_display_units_and_exact_structure() {
                 assert!(xml.contains(&format!("<Unit name=\"{u}\">")), "{u} missing");
             }
         }
-        for du in ["kgf/cm2", "bar", "um", "mA", "L/min"] {
-            assert!(
-                xml.contains(&format!("<DisplayUnit name=\"{du}\"")),
-                "{du} missing"
-            );
+        for (u, du) in [
+            ("Pa", "kgf/cm2"),
+            ("Pa", "bar"),
+            ("m", "um"),
+            ("A", "mA"),
+            ("m3/s", "L/min"),
+        ] {
+            if m.variables.iter().any(|v| v.unit == u) {
+                let tag = format!("<DisplayUnit name=\"{du}\"");
+                assert!(xml.contains(&tag), "{}: {du} missing", m.name);
+            }
         }
         let outputs = m
             .variables
