@@ -60,19 +60,51 @@ pub fn right_pressure(p: &GuideParams, ps: f64, q_face: f64) -> (f64, bool) {
 }
 
 /// Incompressible face pressures (P2, P2′, cavitating) for spool velocity `v`,
-/// including the optional laminar leakage between the chambers.
+/// including the optional laminar leakage q_l = G·(P2 − P2′) between the
+/// chambers. The leak is the root of q_l − G·(P2(q_l) − P2′(q_l)), which is
+/// strictly increasing in q_l (more leak lowers P2 and raises P2′): secant
+/// steps inside a bracket.
 pub fn face_pressures(p: &GuideParams, ps: f64, gap: f64, v: f64) -> (f64, f64, bool) {
     let q = p.a1 * v;
-    let (mut p2, mut c2) = left_pressure(p, ps, gap, q);
-    let (mut p2b, mut c2b) = right_pressure(p, ps, -q);
-    if p.leakage > 0.0 {
-        for _ in 0..4 {
-            let leak = p.leakage * (p2 - p2b);
-            (p2, c2) = left_pressure(p, ps, gap, q + leak);
-            (p2b, c2b) = right_pressure(p, ps, -q - leak);
+    let eval = |ql: f64| {
+        let (p2, c2) = left_pressure(p, ps, gap, q + ql);
+        let (p2b, c2b) = right_pressure(p, ps, -q - ql);
+        (p2, p2b, c2 || c2b)
+    };
+    if p.leakage <= 0.0 {
+        return eval(0.0);
+    }
+    let resid = |ql: f64| {
+        let (a, b, _) = eval(ql);
+        ql - p.leakage * (a - b)
+    };
+    // the leak cannot exceed what the full supply span drives through it
+    let bound = p.leakage * 2.0 * (ps.abs() + crate::units::P_ATM);
+    let (mut lo, mut hi) = (-bound, bound);
+    let (mut a, mut fa) = (0.0, resid(0.0));
+    let mut b = p.leakage * (p.p20 - p.p20p);
+    let mut fb = resid(b);
+    for _ in 0..60 {
+        if fb == 0.0 {
+            break;
+        }
+        if fb > 0.0 {
+            hi = hi.min(b);
+        } else {
+            lo = lo.max(b);
+        }
+        let mut c = if fb != fa { b - fb * (b - a) / (fb - fa) } else { 0.5 * (lo + hi) };
+        if !(c > lo && c < hi) {
+            c = 0.5 * (lo + hi);
+        }
+        (a, fa) = (b, fb);
+        b = c;
+        fb = resid(b);
+        if (b - a).abs() <= 1e-14 * bound.max(1e-30) {
+            break;
         }
     }
-    (p2, p2b, c2 || c2b)
+    eval(b)
 }
 
 /// Spool acceleration, eq. (11): ms·ÿ = A1·(P2 − P2′) − 2k·y − preload − stops.

@@ -119,8 +119,12 @@ impl GuideParams {
         if self.r2i >= self.r20 || self.r4i >= self.r40 {
             return Err("inner radii must be below the outer radii (R2i < R20, R4i < R40)".into());
         }
+        // balances at X0 with the spool at rest (leakage included)
         self.p20 = detector::left_pressure(self, ps, self.x0, 0.0).0;
         self.p20p = detector::right_pressure(self, ps, 0.0).0;
+        let (p20, p20p, _) = detector::face_pressures(self, ps, self.x0, 0.0);
+        self.p20 = p20;
+        self.p20p = p20p;
         self.preload = self.a1 * (self.p20 - self.p20p);
         // Q3(Y0, P30) = Q4(H0, P30)
         let q4 = super::pad::film_flow(self, self.h0, self.p30);
