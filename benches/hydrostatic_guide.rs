@@ -26,7 +26,10 @@ fn load_step(compressible: bool, closed_loop: bool) -> (f64, SolverStats) {
             let _ = s.set_real(&[G::F_ext as u32], &[4.31 * KGF]);
         }
         let _ = s.do_step(k as f64 * 1e-3, 1e-3);
-        h = s.get_real(&[G::H_film as u32]).map(|v| v[0]).unwrap_or(f64::NAN);
+        h = s
+            .get_real(&[G::H_film as u32])
+            .map(|v| v[0])
+            .unwrap_or(f64::NAN);
     }
     (h, s.model().map(|m| m.solver_stats()).unwrap_or_default())
 }
@@ -59,7 +62,9 @@ fn bench(c: &mut Criterion) {
     report();
     let mut g = c.benchmark_group("hydrostatic_guide_2s_load_step_1ms");
     g.sample_size(20);
-    g.bench_function("closed_loop", |b| b.iter(|| black_box(load_step(false, true))));
+    g.bench_function("closed_loop", |b| {
+        b.iter(|| black_box(load_step(false, true)))
+    });
     g.finish();
 }
 

@@ -156,7 +156,7 @@ pub fn node_pressure(
             let disc = den * span - q_out * q_out;
             if den > 0.0 && disc >= 0.0 {
                 let u = (-kb * q_out + ka * disc.sqrt()) / den;
-                (u >= 0.0).then(|| pt + u * u)
+                (u >= 0.0).then_some(pt + u * u)
             } else {
                 None
             }

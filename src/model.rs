@@ -52,6 +52,12 @@ pub trait Model: Sized + Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Physics and parameter notes for the generated documentation (HTML).
     const DOC_HTML: &'static str;
 
+    /// Generated documentation (HTML) computed from the default parameters,
+    /// e.g. reproduced paper coefficients.
+    fn doc_generated() -> String {
+        String::new()
+    }
+
     /// Cross-checks of a proposed value beyond the table's bounds.
     fn check(_store: &Store, _vr: u32, _value: &Value) -> Result<(), String> {
         Ok(())

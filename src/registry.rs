@@ -123,6 +123,7 @@ pub struct ModelEntry {
     pub make: fn() -> Box<dyn Slave>,
     pub model_description: fn() -> String,
     pub doc_html: &'static str,
+    pub doc_generated: fn() -> String,
     pub description: &'static str,
     pub variables: &'static [Var],
 }
@@ -134,6 +135,7 @@ fn entry<M: Model>() -> ModelEntry {
         make: || Box::new(Simulation::<M>::new()),
         model_description: model_description::<M>,
         doc_html: M::DOC_HTML,
+        doc_generated: M::doc_generated,
         description: M::DESCRIPTION,
         variables: M::VARIABLES,
     }

@@ -25,6 +25,12 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let write_xml = args.iter().any(|a| a == "--write-xml");
     let run_demo = !args.iter().any(|a| a == "--no-demo");
+    if args.iter().any(|a| a == "--coefficients") {
+        for m in hydroservo::registry::models() {
+            println!("{}", (m.doc_generated)());
+        }
+        return ExitCode::SUCCESS;
+    }
     match package::package_all(write_xml) {
         Ok(paths) => {
             for p in paths {

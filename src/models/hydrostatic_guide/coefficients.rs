@@ -144,3 +144,66 @@ pub fn g2(c: &Coefficients, w: f64) -> nalgebra::Complex<f64> {
 /// Paper units helpers (used by docs and tests).
 pub const PAPER_CM: f64 = CM;
 pub const PAPER_KGF: f64 = KGF;
+
+/// HTML table: the printed coefficients, their recomputation with the paper's
+/// own choices, and the self-consistent values at the model's operating point.
+pub fn comparison_html(p: &GuideParams) -> String {
+    let paper = coefficients(p, &OperatingPoint::paper(p)).in_paper_units();
+    let model = coefficients(p, &OperatingPoint::model(p)).in_paper_units();
+    let rows: [(&str, f64, f64, f64, &str); 14] = [
+        ("C1", -4.16, paper.c1, model.c1, "cm³/s/(kgf/cm²)"),
+        ("C2", 2.78, paper.c2, model.c2, "cm³/s/(kgf/cm²)"),
+        ("C3", 3.13e3, paper.c3, model.c3, "cm²/s"),
+        ("C4", 5.71e2, paper.c4, model.c4, "cm²/s"),
+        ("C5", -1.11, paper.c5, model.c5, "cm³/s/(kgf/cm²)"),
+        ("C6", 2.06e3, paper.c6, model.c6, "cm²/s"),
+        (
+            "C7",
+            6.86,
+            paper.c7,
+            model.c7,
+            "cm³/s/(kgf/cm²) — printed value has a stray ×P30; the model uses the true ∂Q4/∂P3",
+        ),
+        ("C1′", -2.03, paper.c1p, model.c1p, "cm³/s/(kgf/cm²)"),
+        ("C2′", 1.68, paper.c2p, model.c2p, "cm³/s/(kgf/cm²)"),
+        ("K1", 54.6, paper.k1, model.k1, "–"),
+        ("T1", 0.132, paper.t1, model.t1, "s"),
+        ("A", 3.16e-5, paper.a, model.a, "s²"),
+        ("B", 1.36e-1, paper.b, model.b, "s"),
+        ("C", 4.12, paper.c, model.c, "–"),
+    ];
+    let kgf = crate::units::KGF_PER_CM2;
+    let mut s = String::from(
+        "<h2>Linear coefficients: printed, recomputed, self-consistent</h2>\n<table>\n<tr><th>coefficient</th><th>printed</th><th>recomputed with the paper's choices (P20 = P20′ = 3.38, α3 = 0.184, stray-P30 C7)</th><th>model operating point</th><th>unit</th></tr>\n",
+    );
+    for (name, printed, re, mo, unit) in rows {
+        s.push_str(&format!(
+            "<tr><td>{name}</td><td>{}</td><td>{} ({:+.1} %)</td><td>{}</td><td>{unit}</td></tr>\n",
+            sig(printed),
+            sig(re),
+            (re / printed - 1.0) * 100.0,
+            sig(mo)
+        ));
+    }
+    s.push_str("</table>\n");
+    s.push_str(&format!(
+        "<p>Model operating point (calibrated): P20 = {:.3} kgf/cm² (printed 3.38), P20′ = {:.3} kgf/cm² (printed 3.38), α3 = {:.4} (printed 0.184), κ = {:.4} (printed 0.250), spring preload {:.3} kgf; closed-loop load stiffening 1 + K1/C = {:.1}.</p>\n",
+        p.p20 / kgf,
+        p.p20p / kgf,
+        p.alpha3,
+        p.kappa,
+        p.preload / crate::units::KGF,
+        1.0 + model.k1 / model.c
+    ));
+    s
+}
+
+/// Four significant digits, scientific notation for very small or large values.
+fn sig(x: f64) -> String {
+    if x != 0.0 && (x.abs() < 0.01 || x.abs() >= 1e4) {
+        format!("{x:.3e}")
+    } else {
+        let decimals = (3 - x.abs().max(1e-300).log10().floor() as i32).max(0) as usize;
+        format!("{x:.decimals$}")
+    }
+}

@@ -93,7 +93,11 @@ pub fn face_pressures(p: &GuideParams, ps: f64, gap: f64, v: f64) -> (f64, f64, 
         } else {
             lo = lo.max(b);
         }
-        let mut c = if fb != fa { b - fb * (b - a) / (fb - fa) } else { 0.5 * (lo + hi) };
+        let mut c = if fb != fa {
+            b - fb * (b - a) / (fb - fa)
+        } else {
+            0.5 * (lo + hi)
+        };
         if !(c > lo && c < hi) {
             c = 0.5 * (lo + hi);
         }

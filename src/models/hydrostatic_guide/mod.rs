@@ -219,6 +219,13 @@ impl Model for HydrostaticGuide {
     const STEP_SIZE: f64 = 1e-3;
     const DOC_HTML: &'static str = include_str!("doc.html");
 
+    fn doc_generated() -> String {
+        match GuideParams::from_store(&Store::new(VARIABLES)) {
+            Ok(p) => coefficients::comparison_html(&p),
+            Err(e) => format!("<p>calibration failed: {e}</p>"),
+        }
+    }
+
     fn initialize(store: &Store, _start_time: f64) -> Result<Self, String> {
         let params = GuideParams::from_store(store)?;
         let u = Inputs::from_store(store);
