@@ -58,3 +58,54 @@ pub fn step_response_summary() -> Result<(), String> {
     );
     Ok(())
 }
+
+/// Closed-loop HydrostaticGuide: +10 % load at 0.1 s, against the same pad
+/// with the spool held (open loop); prints the film changes and their ratio.
+pub fn guide_load_step_summary() -> Result<(), String> {
+    use hydroservo::models::hydrostatic_guide::{HydrostaticGuide, G};
+    use hydroservo::units::KGF;
+    let e = |c: hydroservo::simulation::CallError| c.message;
+    let mut dh = [0.0; 2];
+    let mut wall_closed = 0.0;
+    for (k, closed) in [true, false].into_iter().enumerate() {
+        let mut s = Simulation::<HydrostaticGuide>::new();
+        s.set_boolean(&[G::closed_loop as u32], &[closed])
+            .map_err(e)?;
+        s.setup_experiment(None, 0.0, Some(2.0)).map_err(e)?;
+        s.enter_initialization_mode().map_err(e)?;
+        s.exit_initialization_mode().map_err(e)?;
+        let h0 = s.get_real(&[G::H_film as u32]).map_err(e)?[0];
+        let wall = std::time::Instant::now();
+        for n in 0..2000 {
+            if n == 100 {
+                s.set_real(&[G::F_ext as u32], &[4.31 * KGF]).map_err(e)?;
+            }
+            s.do_step(n as f64 * 1e-3, 1e-3).map_err(e)?;
+        }
+        if closed {
+            wall_closed = wall.elapsed().as_secs_f64();
+        }
+        dh[k] = s.get_real(&[G::H_film as u32]).map_err(e)?[0] - h0;
+    }
+    println!("HydrostaticGuide: +10 % load (4.31 kgf) at t = 0.1 s, film H0 = 100 um");
+    println!("  closed loop dH   {:8.3} um", dh[0] / UM);
+    println!("  spool held dH    {:8.3} um", dh[1] / UM);
+    let theory = hydroservo::models::hydrostatic_guide::params::GuideParams::from_store(
+        &hydroservo::variables::Store::new(hydroservo::models::hydrostatic_guide::VARIABLES),
+    )
+    .map(|p| {
+        use hydroservo::models::hydrostatic_guide::coefficients::{coefficients, OperatingPoint};
+        let c = coefficients(&p, &OperatingPoint::model(&p));
+        1.0 + c.k1 / c.c
+    })?;
+    println!(
+        "  stiffening       {:8.1}x (linear theory 1 + K1/C = {theory:.1})",
+        dh[1] / dh[0]
+    );
+    println!(
+        "  wall {:.2} ms for 2 s ({:.0}x real time)",
+        wall_closed * 1e3,
+        2.0 / wall_closed
+    );
+    Ok(())
+}

@@ -43,7 +43,8 @@ fn main() -> ExitCode {
         }
     }
     if run_demo {
-        if let Err(e) = demo::step_response_summary() {
+        if let Err(e) = demo::step_response_summary().and_then(|_| demo::guide_load_step_summary())
+        {
             eprintln!("fmu: demo failed: {e}");
             return ExitCode::FAILURE;
         }
