@@ -26,6 +26,12 @@ pub trait Slave: Send {
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult<()>;
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult<()>;
     fn set_string(&mut self, vrs: &[u32], values: &[String]) -> CallResult<()>;
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult<()>;
     fn get_real(&mut self, vrs: &[u32]) -> CallResult<Vec<f64>>;
     fn get_boolean(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>>;
     fn get_string(&mut self, vrs: &[u32]) -> CallResult<Vec<String>>;
@@ -81,6 +87,14 @@ impl<M: Model> Slave for Simulation<M> {
     }
     fn get_real(&mut self, vrs: &[u32]) -> CallResult<Vec<f64>> {
         Simulation::get_real(self, vrs)
+    }
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult<()> {
+        Simulation::set_real_input_derivatives(self, vrs, orders, values)
     }
     fn get_boolean(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>> {
         Simulation::get_boolean(self, vrs)

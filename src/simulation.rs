@@ -249,7 +249,11 @@ impl<M: Model> Simulation<M> {
                     .map_err(|e| CallError::new(format!("{fname}: {e}")))?;
             }
             match v {
-                Value::Real(x) => trial.set_real(*vr, *x),
+                Value::Real(x) => {
+                    trial.set_real(*vr, *x);
+                    // a new value without a derivative is held over the step
+                    trial.set_derivative(*vr, None);
+                }
                 Value::Bool(b) => trial.set_boolean(*vr, *b),
                 Value::Str(s) => trial.set_string(*vr, s),
             }
@@ -276,6 +280,53 @@ impl<M: Model> Simulation<M> {
     pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> CallResult<()> {
         let v = values.iter().map(|x| Value::Str(x.clone())).collect();
         self.set_values("fmi2SetString", VarType::String, vrs, v)
+    }
+
+    /// fmi2SetRealInputDerivatives: first derivatives (order 1) of real
+    /// inputs for the next step; the model interpolates where it uses them.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult<()> {
+        let fname = "fmi2SetRealInputDerivatives";
+        self.require(
+            fname,
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepComplete,
+            ],
+        )?;
+        if vrs.len() != orders.len() || vrs.len() != values.len() {
+            return Err(CallError::new(format!("{fname}: array lengths differ")));
+        }
+        let mut trial = self.store.clone();
+        for ((vr, order), v) in vrs.iter().zip(orders).zip(values) {
+            let var = Self::check_type(*vr, VarType::Real, fname)?;
+            if var.causality != Causality::Input {
+                return Err(CallError::new(format!(
+                    "{fname}: {} is not an input",
+                    var.name
+                )));
+            }
+            if *order != 1 {
+                return Err(CallError::new(format!(
+                    "{fname}: {}: derivative order {order} not supported (only first derivatives are used)",
+                    var.name
+                )));
+            }
+            if !v.is_finite() {
+                return Err(CallError::new(format!(
+                    "{fname}: d{}/dt = {v} is not finite",
+                    var.name
+                )));
+            }
+            trial.set_derivative(*vr, Some(*v));
+        }
+        self.store = trial;
+        Ok(())
     }
 
     const GET_PHASES: [Phase; 5] = [

@@ -192,12 +192,17 @@ macro_rules! variable_table {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Store {
     values: Vec<Value>,
+    /// First time derivatives of real inputs given by the host
+    /// (fmi2SetRealInputDerivatives) for the next communication step.
+    #[serde(default)]
+    derivatives: Vec<Option<f64>>,
 }
 
 impl Store {
     pub fn new(table: &[Var]) -> Self {
         Store {
             values: table.iter().map(Var::start_value).collect(),
+            derivatives: vec![None; table.len()],
         }
     }
 
@@ -222,6 +227,17 @@ impl Store {
     pub fn set_real(&mut self, vr: u32, v: f64) {
         if let Some(slot) = self.values.get_mut(vr as usize) {
             *slot = Value::Real(v);
+        }
+    }
+
+    /// The host's time derivative of input `vr` for this step, if it gave one.
+    pub fn derivative(&self, vr: u32) -> Option<f64> {
+        self.derivatives.get(vr as usize).copied().flatten()
+    }
+
+    pub fn set_derivative(&mut self, vr: u32, d: Option<f64>) {
+        if let Some(slot) = self.derivatives.get_mut(vr as usize) {
+            *slot = d;
         }
     }
 

@@ -656,15 +656,15 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    let _ = (vr, order, value);
     call(
         c,
         "fmi2SetRealInputDerivatives",
         || format!("nvr = {nvr}"),
-        |_| {
-            Err(CallError::new(
-            "fmi2SetRealInputDerivatives: inputs are not interpolated (canInterpolateInputs = false)",
-        ))
+        |inst| {
+            let vrs = slice(vr, nvr, "vr")?;
+            let orders = slice(order, nvr, "order")?;
+            let vals = slice(value, nvr, "value")?;
+            ok(inst.slave.set_real_input_derivatives(vrs, orders, vals))
         },
     )
 }

@@ -475,10 +475,12 @@ def test_touchdown_under_huge_load(fmu, par, log):
 
 def test_lift_off_under_upward_pull(fmu, par, log):
     """An upward pull of 3 × the weight exceeds what the film can hold down (at most
-    absolute vacuum in the pocket, ≈ 0.5 × mg of suction): the table lifts off."""
+    absolute vacuum in the pocket, ≈ 0.5 × mg of suction): the table lifts off until
+    its retaining gib (at a film of `lift_stop`) holds it."""
     W = par["weight_mg"]
     o = _limit_run(fmu, log, "liftoff", True, {"F_ext": -3 * W})
-    assert o["H_film"][-1] > 10 * par["H0"]
+    assert o["H_film"][-1] == pytest.approx(par["lift_stop"], rel=0.01)
+    assert o["H_film"].max() <= par["lift_stop"] * 1.01
     assert o["P_pocket"].min() >= -101325.0 * (1 + 1e-9)
     hits = events(log, "liftoff", "lift-off")
     assert hits and hits[0][1] == fmi2Warning, log.dump()

@@ -34,6 +34,10 @@ pub struct Inputs {
     pub f_ext: f64,
     pub x_cam: f64,
     pub ps: f64,
+    /// dw_guide/dt over the step (host derivative or extrapolation; 0 = hold).
+    pub w_rate: f64,
+    /// Start of the step the inputs belong to.
+    pub t0: f64,
 }
 
 impl Inputs {
@@ -45,6 +49,8 @@ impl Inputs {
             f_ext: r(G::F_ext),
             x_cam: r(G::x_cam),
             ps: r(G::p_S),
+            w_rate: 0.0,
+            t0: 0.0,
         }
     }
 }
@@ -60,15 +66,15 @@ pub fn nozzle_gap(p: &GuideParams, u: &Inputs, h: f64) -> f64 {
     }
 }
 
-/// Film thickness H = H0 + h − w.
+/// Film thickness H = H0 + h − w(t), with w ramped at `w_rate` over the step.
 #[inline]
-pub fn film(p: &GuideParams, u: &Inputs, h: f64) -> f64 {
-    p.h0 + h - u.w_guide
+pub fn film(p: &GuideParams, u: &Inputs, h: f64, t: f64) -> f64 {
+    p.h0 + h - (u.w_guide + u.w_rate * (t - u.t0))
 }
 
 /// Pressures (P2, P2′, P3, cavitating) for state `x`.
 #[inline]
-pub fn pressures(p: &GuideParams, u: &Inputs, x: &State) -> (f64, f64, f64, bool) {
+pub fn pressures(p: &GuideParams, u: &Inputs, x: &State, t: f64) -> (f64, f64, f64, bool) {
     if p.compressible {
         let c = x[4] <= P_VACUUM || x[5] <= P_VACUUM || x[6] <= P_VACUUM;
         return (
@@ -80,7 +86,8 @@ pub fn pressures(p: &GuideParams, u: &Inputs, x: &State) -> (f64, f64, f64, bool
     }
     let gap = nozzle_gap(p, u, x[0]);
     let (p2, p2b, c1) = detector::face_pressures(p, u.ps, gap, x[3]);
-    let (p3, c2) = pad::pocket_pressure(p, u.ps, x[2], film(p, u, x[0]), x[1]);
+    // squeeze: the film changes at Ḣ = ḣ − ẇ (eqs. (23), (25))
+    let (p3, c2) = pad::pocket_pressure(p, u.ps, x[2], film(p, u, x[0], t), x[1] - u.w_rate);
     (p2, p2b, p3, c1 || c2)
 }
 
@@ -92,10 +99,10 @@ pub struct GuideOde<'a> {
 
 impl OdeSystem<N> for GuideOde<'_> {
     #[inline]
-    fn rhs(&self, _t: f64, x: &State) -> State {
+    fn rhs(&self, t: f64, x: &State) -> State {
         let (p, u) = (self.p, &self.u);
-        let (p2, p2b, p3, _) = pressures(p, u, x);
-        let hf = film(p, u, x[0]);
+        let (p2, p2b, p3, _) = pressures(p, u, x, t);
+        let hf = film(p, u, x[0], t);
         let mut dx = State::zeros();
         dx[0] = x[1];
         dx[1] = pad::table_acceleration(p, hf, p3, x[1], u.f_ext);
@@ -118,7 +125,7 @@ impl OdeSystem<N> for GuideOde<'_> {
             let rates = [
                 ks * (q1 - q2 - p.a1 * x[3] - leak),
                 ks * (q1b - q2b + p.a1 * x[3] + leak),
-                kp * (q3 - q4 - p.a4() * x[1]),
+                kp * (q3 - q4 - p.a4() * (x[1] - u.w_rate)),
             ];
             for (k, r) in rates.into_iter().enumerate() {
                 // cavitation: a pressure at absolute vacuum cannot fall further
@@ -150,6 +157,8 @@ pub struct HydrostaticGuide {
     x: [f64; N],
     solver: Rodas4,
     flags: EventFlags,
+    /// Last communication point and w_guide there, for input extrapolation.
+    w_prev: Option<(f64, f64)>,
 }
 
 impl HydrostaticGuide {
@@ -203,7 +212,7 @@ impl HydrostaticGuide {
             x[2] += d[1].clamp(-0.2e-3, 0.2e-3);
         }
         let _ = ode;
-        let (p2, p2b, p3, _) = pressures(&pinc, u, &x);
+        let (p2, p2b, p3, _) = pressures(&pinc, u, &x, u.t0);
         x[4] = p2;
         x[5] = p2b;
         x[6] = p3;
@@ -237,6 +246,7 @@ impl Model for HydrostaticGuide {
             x: arr,
             solver: Rodas4::new(),
             flags: EventFlags::default(),
+            w_prev: None,
         })
     }
 
@@ -247,7 +257,18 @@ impl Model for HydrostaticGuide {
         h: f64,
         events: &mut Vec<Event>,
     ) -> Result<(), String> {
-        let u = Inputs::from_store(store);
+        let mut u = Inputs::from_store(store);
+        u.t0 = t;
+        u.w_rate = match store.derivative(G::w_guide as u32) {
+            Some(d) => d,
+            None => match self.w_prev {
+                Some((tp, wp)) if self.params.extrapolate_w && t > tp => {
+                    (u.w_guide - wp) / (t - tp)
+                }
+                _ => 0.0,
+            },
+        };
+        self.w_prev = Some((t, u.w_guide));
         let opts = self.options();
         let ode = GuideOde { p: &self.params, u };
         let mut x = self.state();
@@ -263,8 +284,8 @@ impl Model for HydrostaticGuide {
         let p = &self.params;
         let u = Inputs::from_store(store);
         let x = self.state();
-        let (p2, p2b, p3, _) = pressures(p, &u, &x);
-        let hf = film(p, &u, x[0]);
+        let (p2, p2b, p3, _) = pressures(p, &u, &x, u.t0);
+        let hf = film(p, &u, x[0], u.t0);
         let q3 = pad::port_flow(p, u.ps, x[2], p3);
         let q1 = detector::k_orifice_1(p)
             * crate::hydraulics::signed_sqrt_reg(u.ps - p2, detector::DP_REG);
@@ -300,8 +321,8 @@ impl HydrostaticGuide {
     fn report_events(&mut self, u: &Inputs, t: f64, events: &mut Vec<Event>) {
         let p = self.params;
         let x = self.state();
-        let hf = film(&p, u, x[0]);
-        let (_, _, p3, cav) = pressures(&p, u, &x);
+        let hf = film(&p, u, x[0], t);
+        let (_, _, p3, cav) = pressures(&p, u, &x, t);
         let checks = [
             (
                 hf <= H_CONTACT,

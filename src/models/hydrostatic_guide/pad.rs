@@ -63,10 +63,16 @@ pub fn support_force(p: &GuideParams, film: f64, p3: f64) -> f64 {
 /// Table acceleration, eq. (31): m·ḧ = F_support − m·g − F_ext + contact.
 pub fn table_acceleration(p: &GuideParams, film: f64, p3: f64, v: f64, f_ext: f64) -> f64 {
     let mut f = support_force(p, film, p3) - p.weight - f_ext;
+    let c = 2.0 * (CONTACT_STIFFNESS * p.mass).sqrt();
     let pen = H_CONTACT - film;
     if pen > 0.0 {
-        let c = 2.0 * (CONTACT_STIFFNESS * p.mass).sqrt();
+        // touchdown: the pad rests on the guide
         f += (CONTACT_STIFFNESS * pen - c * v).max(0.0);
+    }
+    let lift = film - p.lift_stop;
+    if lift > 0.0 {
+        // lift-off: the retaining gib holds the table down
+        f += (-CONTACT_STIFFNESS * lift - c * v).min(0.0);
     }
     f / p.mass
 }

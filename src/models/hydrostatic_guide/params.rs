@@ -11,6 +11,8 @@ use std::f64::consts::PI;
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GuideParams {
     pub closed_loop: bool,
+    pub extrapolate_w: bool,
+    pub lift_stop: f64,
     pub compressible: bool,
     pub rel_tol: f64,
     pub rho: f64,
@@ -59,6 +61,8 @@ impl GuideParams {
         let g = r(G::g_paper);
         let mut p = GuideParams {
             closed_loop: s.boolean(G::closed_loop as u32),
+            extrapolate_w: s.boolean(G::extrapolate_w_guide as u32),
+            lift_stop: r(G::lift_stop),
             compressible: s.boolean(G::compressible as u32),
             rel_tol: r(G::rel_tol),
             rho: r(G::gamma) / g,
@@ -114,6 +118,12 @@ impl GuideParams {
             return Err(format!(
                 "P30 = {} Pa must be below the supply {ps} Pa",
                 self.p30
+            ));
+        }
+        if self.lift_stop <= self.h0 {
+            return Err(format!(
+                "lift_stop = {} m must exceed the operating film H0 = {} m",
+                self.lift_stop, self.h0
             ));
         }
         if self.r2i >= self.r20 || self.r4i >= self.r40 {

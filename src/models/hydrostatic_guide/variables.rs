@@ -38,6 +38,8 @@ variable_table! {
     // ---- options
     closed_loop { name: "closed_loop", causality: Parameter, variability: Fixed, start: Start::Bool(true),
         description: "true: the nozzle senses the table against the standard straight surface (unity feedback, Fig. 2); false: the gap is driven by x_cam", entity: "/guide/options/closed_loop" },
+    extrapolate_w_guide { name: "extrapolate_w_guide", causality: Parameter, variability: Fixed, start: Start::Bool(true),
+        description: "When the host gives no input derivative (fmi2SetRealInputDerivatives), ramp w_guide over a step with the slope of its last two values, so the squeeze film sees the guide's motion; false = hold it", entity: "/guide/options/extrapolate_w_guide" },
     compressible { name: "compressible", causality: Parameter, variability: Fixed, start: Start::Bool(false),
         description: "Oil compressibility in the pocket and both spool chambers (false = the paper's assumption vi)", entity: "/guide/options/compressible" },
     rel_tol { name: "rel_tol", causality: Parameter, variability: Fixed, start: Start::Real(1e-6), unit: "", min: Some(1e-12), max: Some(1e-1), positive: true,
@@ -93,6 +95,8 @@ variable_table! {
         description: "Table weight mg (Table 1: 43.1 kgf)", entity: "/guide/table/weight" },
     phi_lift { name: "phi_lift", causality: Parameter, variability: Fixed, start: Start::Real(3.60e1 * KGF_CM2_PER_CM), unit: "Pa/m", min: Some(0.0),
         description: "Rise of the pocket pressure needed to carry the load per unit lift, eq. (30), Fig. 4 (36 kgf/cm2/cm)", entity: "/guide/pad/phi" },
+    lift_stop { name: "lift_stop", causality: Parameter, variability: Fixed, start: Start::Real(0.5e-3), unit: "m", display_unit: "um", positive: true,
+        description: "Film thickness at which the table's retaining gib stops it lifting further (lift-off limit)", entity: "/guide/table/lift_stop" },
     bulk_modulus { name: "bulk_modulus", causality: Parameter, variability: Fixed, start: Start::Real(1.4e9), unit: "Pa", display_unit: "bar", positive: true,
         description: "Oil bulk modulus (compressible = true)", entity: "/guide/oil/bulk_modulus" },
     V_pocket { name: "V_pocket", causality: Parameter, variability: Fixed, start: Start::Real(20e-6), unit: "m3", display_unit: "cm3", positive: true,
