@@ -586,3 +586,62 @@ def test_fidelity_switch_high_frequency_effect(case, fmu, par, default_hf):
     msg = f"{case}:\n  " + "\n  ".join(rows)
     print("\n" + msg)
     assert not fails, msg + "\nfailed:\n  " + "\n  ".join(fails)
+
+
+def _ride_5hz(fmu, extrapolate, host_derivative):
+    """Open loop, 2 um guide waviness at 5 Hz, sampled at the communication points."""
+    f, amp, h = 5.0, 2 * UM, 1e-3
+    n = int(round(8 / f / h))
+    with Guide(fmu, booleans={"closed_loop": False, "extrapolate_w_guide": extrapolate},
+               outputs=("h_table",)) as g:
+        vr = g.vr["w_guide"]
+        hs = np.empty(n)
+        for k in range(n):
+            t = k * h
+            w = 2 * math.pi * f
+            g.slave.setReal([vr], [amp * math.sin(w * t)])
+            if host_derivative:
+                g.slave.setRealInputDerivatives([vr], [1], [amp * w * math.cos(w * t)])
+            g.slave.doStep(t, h)
+            hs[k] = g.slave.getReal([g.vr["h_table"]])[0]
+    t = (np.arange(n) + 1) * h
+    sel = t > 1.0
+    ph, _ = sine_fit(t[sel], hs[sel], f)
+    return abs(ph) / amp
+
+
+def test_squeeze_needs_the_guide_motion_within_a_step(fmu, lt):
+    """Inputs are values at communication points; the squeeze film needs dw/dt inside
+    the step. With the host's derivative (fmi2SetRealInputDerivatives,
+    canInterpolateInputs) or the FMU's own extrapolation the table rides a 5 Hz
+    waviness as (B s + C)/(A s² + B s + C) says; holding w over the step loses the
+    squeeze coupling and the table lags behind as the low-pass C/(A s² + B s + C)."""
+    s = 2j * math.pi * 5.0
+    D = lt["A"] * s * s + lt["B"] * s + lt["C"]
+    ride = abs((lt["B"] * s + lt["C"]) / D)
+    lowpass = abs(lt["C"] / D)
+    host = _ride_5hz(fmu, extrapolate=False, host_derivative=True)
+    own = _ride_5hz(fmu, extrapolate=True, host_derivative=False)
+    held = _ride_5hz(fmu, extrapolate=False, host_derivative=False)
+    msg = f"|h/w| host derivative {host:.3f}, extrapolated {own:.3f}, held {held:.3f}; theory {ride:.3f}, low-pass {lowpass:.3f}"
+    assert host == pytest.approx(ride, rel=0.03), msg
+    assert own == pytest.approx(ride, rel=0.03), msg
+    assert held < 0.5 * (ride + lowpass), msg
+
+
+def test_input_derivative_rules(fmu):
+    """Only first derivatives of inputs are accepted; others are errors that change nothing."""
+    from fmpy.fmi1 import FMICallException
+
+    with Guide(fmu, outputs=("h_table",)) as g:
+        vr = g.vr
+        with pytest.raises(FMICallException):
+            g.slave.setRealInputDerivatives([vr["w_guide"]], [2], [1.0])
+        with pytest.raises(FMICallException):
+            g.slave.setRealInputDerivatives([vr["H0"]], [1], [1.0])
+        with pytest.raises(FMICallException):
+            g.slave.setRealInputDerivatives([vr["w_guide"]], [1], [float("nan")])
+        g.slave.setRealInputDerivatives([vr["w_guide"]], [1], [1e-4])
+        g.slave.doStep(0.0, 1e-3)
+        # the guide rose 0.1 um during the step: the film is thinner than the held value says
+        assert g.get("h_table")[0] > 0.0
