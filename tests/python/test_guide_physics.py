@@ -644,4 +644,4 @@ def test_input_derivative_rules(fmu):
         g.slave.setRealInputDerivatives([vr["w_guide"]], [1], [1e-4])
         g.slave.doStep(0.0, 1e-3)
         # the guide rose 0.1 um during the step: the film is thinner than the held value says
-        assert g.get("h_table")[0] > 0.0
+        assert g.get("h_table") > 0.0
