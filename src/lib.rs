@@ -13,6 +13,7 @@ pub mod hydraulics;
 pub mod model;
 pub mod model_description;
 pub mod models;
+pub mod recording;
 pub mod registry;
 pub mod simulation;
 pub mod solver;

@@ -29,13 +29,27 @@ fn call(
         let Some(inst) = (unsafe { instance(c) }) else {
             return FMI2_ERROR;
         };
-        if inst.category_enabled("logCalls") {
-            inst.log(FMI2_OK, "logCalls", &format!("{fname}({})", args()));
+        let log_calls = inst.category_enabled("logCalls");
+        // the host's calls go to the recording too (getters are noise; setters describe themselves)
+        let record = inst.recorder.is_some()
+            && !(fname.starts_with("fmi2Get") && fname != "fmi2GetFMUstate")
+            && fname != "fmi2SetReal";
+        let text = (log_calls || record).then(|| format!("{fname}({})", args()));
+        if let (true, Some(t)) = (log_calls, &text) {
+            inst.log(FMI2_OK, "logCalls", t);
         }
-        match f(inst) {
+        let status = match f(inst) {
             Ok(s) => s,
-            Err(e) => inst.error(&e),
+            Err(e) => {
+                inst.record_text("ERROR", format!("{fname}: {}", e.message));
+                inst.error(&e)
+            }
+        };
+        if let (true, Some(t)) = (record, text) {
+            let level = if status == FMI2_OK { "TRACE" } else { "WARN" };
+            inst.record_text(level, format!("{t} -> {}", status_name(status)));
         }
+        status
     }));
     match result {
         Ok(s) => s,
@@ -55,6 +69,17 @@ fn call(
             }));
             FMI2_FATAL
         }
+    }
+}
+
+fn status_name(s: fmi2Status) -> &'static str {
+    match s {
+        FMI2_OK => "fmi2OK",
+        FMI2_WARNING => "fmi2Warning",
+        FMI2_DISCARD => "fmi2Discard",
+        FMI2_ERROR => "fmi2Error",
+        FMI2_FATAL => "fmi2Fatal",
+        _ => "fmi2Pending",
     }
 }
 
@@ -168,6 +193,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             categories,
             slave: (entry.make)(),
             string_buffer: Vec::new(),
+            recorder: None,
         });
         inst.log(
             FMI2_OK,
@@ -188,6 +214,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         if let Some(inst) = instance(c) {
+            inst.close_recorder();
             inst.magic = 0;
             drop(Box::from_raw(c as *mut Instance));
         }
@@ -253,7 +280,9 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     call(c, "fmi2ExitInitializationMode", String::new, |inst| {
-        ok(inst.slave.exit_initialization_mode())
+        inst.slave.exit_initialization_mode()?;
+        inst.open_recorder();
+        Ok(FMI2_OK)
     })
 }
 
@@ -261,6 +290,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     call(c, "fmi2Terminate", String::new, |inst| {
         let r = inst.slave.terminate();
+        inst.close_recorder();
         if r.is_ok() {
             if let Some(s) = inst.slave.solver_stats() {
                 inst.log(
@@ -279,7 +309,13 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Reset", String::new, |inst| ok(inst.slave.reset()))
+    call(c, "fmi2Reset", String::new, |inst| {
+        let r = inst.slave.reset();
+        if r.is_ok() {
+            inst.close_recorder();
+        }
+        ok(r)
+    })
 }
 
 // ---------------------------------------------------------------- get / set
@@ -398,7 +434,25 @@ pub unsafe extern "C" fn fmi2SetReal(
         |inst| {
             let vrs = slice(vr, nvr, "vr")?;
             let vals = slice(value, nvr, "value")?;
-            ok(inst.slave.set_real(vrs, vals))
+            let r = inst.slave.set_real(vrs, vals);
+            if inst.recorder.is_some() {
+                let vars = inst.slave.variables();
+                let mut text = String::from("fmi2SetReal(");
+                for (k, (v, x)) in vrs.iter().zip(vals).enumerate() {
+                    let name = vars.get(*v as usize).map_or("?", |w| w.name);
+                    if k > 0 {
+                        text.push_str(", ");
+                    }
+                    text.push_str(&format!("{name} = {x}"));
+                }
+                text.push_str(if r.is_ok() {
+                    ") -> fmi2OK"
+                } else {
+                    ") -> fmi2Error"
+                });
+                inst.record_text(if r.is_ok() { "TRACE" } else { "WARN" }, text);
+            }
+            ok(r)
         },
     )
 }
@@ -708,6 +762,15 @@ pub unsafe extern "C" fn fmi2DoStep(
                 .slave
                 .do_step(currentCommunicationPoint, communicationStepSize)?;
             inst.events(&events);
+            if inst.recorder.is_some() {
+                let t = inst.slave.time();
+                if let Some(r) = inst.recorder.as_mut() {
+                    for e in &events {
+                        r.event(t, e.message.clone());
+                    }
+                }
+                inst.record_step(before);
+            }
             if inst.category_enabled("logSolver") {
                 if let (Some(a), Some(b)) = (before, inst.slave.solver_stats()) {
                     inst.log(

@@ -4,8 +4,11 @@
 use super::types::*;
 use crate::model::{Event, Severity};
 use crate::model_description::LOG_CATEGORIES;
+use crate::recording::{target, Recorder, StepSolver};
 use crate::registry::Slave;
 use crate::simulation::CallError;
+use crate::solver::SolverStats;
+use crate::variables::VarType;
 use std::ffi::CString;
 
 /// Marks a live instance; cleared when freed so stale pointers are caught.
@@ -24,6 +27,8 @@ pub struct Instance {
     pub slave: Box<dyn Slave>,
     /// Strings returned by fmi2GetString stay valid until the next call.
     pub string_buffer: Vec<CString>,
+    /// This instance's Rerun recording, if switched on.
+    pub recorder: Option<Recorder>,
 }
 
 /// An FMU state handed to the host.
@@ -86,6 +91,103 @@ impl Instance {
             log_raw(&self.callbacks, &self.c_name, status, cat, &err.message);
         }
         status
+    }
+
+    /// A warning the host should see even with debug logging off (it explains
+    /// why something the user asked for did not happen).
+    pub fn warn(&self, msg: &str) {
+        let explicitly_off = category_index("logStatusWarning")
+            .is_some_and(|i| !self.categories[i])
+            && self.logging_on;
+        if !explicitly_off {
+            log_raw(
+                &self.callbacks,
+                &self.c_name,
+                FMI2_WARNING,
+                "logStatusWarning",
+                msg,
+            );
+        }
+    }
+
+    /// Open the recording asked for by `rerun_recording` / HYDROSERVO_RERUN.
+    /// Any failure is a warning: the simulation goes on unrecorded.
+    pub fn open_recorder(&mut self) {
+        self.close_recorder();
+        let vars = self.slave.variables();
+        let param = vars
+            .iter()
+            .find(|v| v.name == "rerun_recording" && v.var_type() == VarType::String)
+            .and_then(|v| self.slave.get_string(&[v.vr]).ok())
+            .and_then(|mut s| s.pop())
+            .unwrap_or_default();
+        let env = std::env::var(target::ENV_VAR).ok();
+        match target::resolve(&param, env) {
+            Ok(None) => {}
+            Ok(Some(t)) => match Recorder::open(&t, self.slave.model_name(), &self.name, vars) {
+                Ok(r) => {
+                    self.recorder = Some(r);
+                    self.log(FMI2_OK, "logEvents", &format!("recording to {t:?}"));
+                }
+                Err(e) => self.warn(&format!("Rerun recording off: {e}")),
+            },
+            Err(e) => self.warn(&format!("Rerun recording off: {e}")),
+        }
+    }
+
+    /// Flush (with a timeout) and close the recording; idempotent.
+    pub fn close_recorder(&mut self) {
+        if let Some(r) = self.recorder.take() {
+            if let Err(e) = r.close() {
+                self.warn(&format!("Rerun recording: {e}"));
+            }
+        }
+    }
+
+    pub fn record_text(&mut self, level: &'static str, text: String) {
+        let t = self.slave.time();
+        if let Some(r) = self.recorder.as_mut() {
+            r.text(t, level, text);
+        }
+    }
+
+    /// After a successful step: one row of every logged series, solver figures, schematic.
+    pub fn record_step(&mut self, before: Option<SolverStats>) {
+        let Some(r) = self.recorder.as_mut() else {
+            return;
+        };
+        let wanted = r.wanted();
+        let Ok(values) = self.slave.get_real(&wanted) else {
+            return;
+        };
+        let after = self.slave.solver_stats().unwrap_or_default();
+        let b = before.unwrap_or_default();
+        let solver = StepSolver {
+            last_h: after.last_h,
+            accepted: after.accepted.saturating_sub(b.accepted),
+            rejected: after.rejected.saturating_sub(b.rejected),
+            rhs_evals: after.rhs_evals.saturating_sub(b.rhs_evals),
+        };
+        let t = self.slave.time();
+        let vars = self.slave.variables();
+        let reals: Vec<u32> = vars
+            .iter()
+            .filter(|v| v.var_type() == VarType::Real)
+            .map(|v| v.vr)
+            .collect();
+        let all_values = if r.scene_due(t) {
+            self.slave.get_real(&reals).unwrap_or_default()
+        } else {
+            Vec::new()
+        };
+        let lookup = |name: &str| {
+            vars.iter()
+                .find(|v| v.name == name)
+                .and_then(|v| reals.iter().position(|vr| *vr == v.vr))
+                .and_then(|i| all_values.get(i).copied())
+                .unwrap_or(0.0)
+        };
+        r.step(t, &values, solver, &lookup);
     }
 
     pub fn events(&self, events: &[Event]) {

@@ -42,6 +42,8 @@ variable_table! {
         description: "When the host gives no input derivative (fmi2SetRealInputDerivatives), ramp w_guide over a step with the slope of its last two values, so the squeeze film sees the guide's motion; false = hold it", entity: "/guide/options/extrapolate_w_guide" },
     compressible { name: "compressible", causality: Parameter, variability: Fixed, start: Start::Bool(false),
         description: "Oil compressibility in the pocket and both spool chambers (false = the paper's assumption vi)", entity: "/guide/options/compressible" },
+    rerun_recording { name: "rerun_recording", causality: Parameter, variability: Fixed, start: Start::Str(""),
+        description: "Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer", entity: "/guide/options/rerun_recording" },
     rel_tol { name: "rel_tol", causality: Parameter, variability: Fixed, start: Start::Real(1e-6), unit: "", min: Some(1e-12), max: Some(1e-1), positive: true,
         description: "Relative tolerance of the internal Rosenbrock (RODAS4) integrator", entity: "/guide/options/rel_tol" },
     // ---- Table 1

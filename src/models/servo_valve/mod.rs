@@ -129,6 +129,7 @@ struct EventFlags {
     spool_at_stop: bool,
     flapper_at_nozzle: bool,
     cavitating: bool,
+    spool_stuck: bool,
 }
 
 /// One ServoValve instance after initialisation.
@@ -289,6 +290,22 @@ impl ServoValve {
                 format!("t = {t:.6} s: flapper left the nozzle")
             }));
             self.flags.flapper_at_nozzle = at_nozzle;
+        }
+        // dead band: the spool sticks (breakaway friction holds it) or slides
+        let stuck = x[3].abs() < 20.0 * p.v_stick && p.lock_friction > 0.0;
+        if stuck != self.flags.spool_stuck {
+            events.push(Event::info(
+                "logEvents",
+                if stuck {
+                    format!(
+                        "t = {t:.6} s: spool sticks (friction holds it at y = {:.2} um)",
+                        x[2] * 1e6
+                    )
+                } else {
+                    format!("t = {t:.6} s: spool breaks away and slides")
+                },
+            ));
+            self.flags.spool_stuck = stuck;
         }
         let (_, _, cav) = back_pressures(p, u, &x);
         if cav != self.flags.cavitating {

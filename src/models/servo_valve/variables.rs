@@ -41,6 +41,8 @@ variable_table! {
     // ---- fixed parameters: options
     compressible { name: "compressible", causality: Parameter, variability: Fixed, start: Start::Bool(false),
         description: "Oil compressibility in the two nozzle chambers (false = the paper's incompressible assumption)", entity: "/valve/options/compressible" },
+    rerun_recording { name: "rerun_recording", causality: Parameter, variability: Fixed, start: Start::Str(""),
+        description: "Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer", entity: "/valve/options/rerun_recording" },
     rel_tol { name: "rel_tol", causality: Parameter, variability: Fixed, start: Start::Real(1e-6), unit: "",
         min: Some(1e-12), max: Some(1e-1), positive: true,
         description: "Relative tolerance of the internal Rosenbrock (RODAS4) integrator", entity: "/valve/options/rel_tol" },

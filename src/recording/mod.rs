@@ -1,0 +1,198 @@
+//! The Rerun logging layer: each FMU instance may own one recording.
+//!
+//! Switched by the String parameter `rerun_recording` (or `HYDROSERVO_RERUN`
+//! when it is empty): a path ending in `.rrd` writes a file, a
+//! `rerun+http://host:port/proxy` URL streams to a running viewer. Rows of
+//! every input and output (entity paths from the variable table), the host's
+//! FMI calls, solver statistics, physical events and an animated schematic
+//! are buffered per communication point and sent in columnar batches on the
+//! `sim_time` timeline. Without the `rerun` cargo feature, opening fails with
+//! a clear message and the simulation runs unchanged.
+
+pub mod buffer;
+pub mod schematic;
+#[cfg(feature = "rerun")]
+mod sink;
+pub mod target;
+
+use crate::units::unit;
+use crate::variables::{Causality, Var, VarType};
+use buffer::{Columns, Series, TextRow};
+use schematic::Scene;
+pub use target::Target;
+
+/// Rows kept before a batch is sent.
+pub const BATCH_ROWS: usize = 512;
+/// Smallest simulated time between two schematic frames [s].
+pub const SCENE_INTERVAL: f64 = 2e-3;
+
+/// Solver figures of one communication step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepSolver {
+    pub last_h: f64,
+    pub accepted: u64,
+    pub rejected: u64,
+    pub rhs_evals: u64,
+}
+
+/// A recording owned by one instance.
+pub struct Recorder {
+    #[cfg(feature = "rerun")]
+    sink: sink::RerunSink,
+    model: &'static str,
+    /// (value reference, display factor) of each logged series.
+    logged: Vec<(u32, f64)>,
+    names: Vec<&'static str>,
+    rows: Columns,
+    solver: Columns,
+    texts: Vec<TextRow>,
+    scenes: Vec<(f64, Scene)>,
+    last_scene: f64,
+    schematic: Option<fn(&dyn Fn(&str) -> f64) -> Scene>,
+}
+
+/// The series a model logs: its inputs and outputs, in display units.
+pub fn series_of(vars: &'static [Var]) -> Vec<(u32, f64, Series)> {
+    vars.iter()
+        .filter(|v| {
+            v.var_type() == VarType::Real
+                && matches!(v.causality, Causality::Input | Causality::Output)
+        })
+        .map(|v| {
+            let (factor, shown) = unit(v.unit)
+                .and_then(|u| u.display.iter().find(|(n, _)| *n == v.display_unit))
+                .map(|(n, f)| (*f, *n))
+                .unwrap_or((1.0, if v.unit.is_empty() { "1" } else { v.unit }));
+            (
+                v.vr,
+                factor,
+                Series {
+                    entity: v.entity.to_string(),
+                    label: format!("{} [{}]", v.name, shown),
+                },
+            )
+        })
+        .collect()
+}
+
+impl Recorder {
+    /// Open a recording for instance `instance` of `model` at `target`.
+    pub fn open(
+        target: &Target,
+        model: &'static str,
+        instance: &str,
+        vars: &'static [Var],
+    ) -> Result<Self, String> {
+        let series = series_of(vars);
+        #[cfg(not(feature = "rerun"))]
+        {
+            let _ = (target, instance, &series);
+            Err("this binary was built without the `rerun` feature: recording is off".into())
+        }
+        #[cfg(feature = "rerun")]
+        {
+            let sink =
+                sink::RerunSink::open(target, model, instance, &series, schematic::legend(model))?;
+            Ok(Recorder {
+                sink,
+                model,
+                logged: series.iter().map(|(vr, f, _)| (*vr, *f)).collect(),
+                names: series
+                    .iter()
+                    .filter_map(|(vr, _, _)| vars.get(*vr as usize).map(|v| v.name))
+                    .collect(),
+                rows: Columns::new(series.len(), BATCH_ROWS),
+                solver: Columns::new(4, BATCH_ROWS),
+                texts: Vec::with_capacity(BATCH_ROWS),
+                scenes: Vec::new(),
+                last_scene: f64::NEG_INFINITY,
+                schematic: schematic::for_model(model),
+            })
+        }
+    }
+
+    pub fn model(&self) -> &'static str {
+        self.model
+    }
+
+    /// A text row: an FMI call, its status, an error or an event.
+    pub fn text(&mut self, t: f64, level: &'static str, text: String) {
+        self.texts.push(TextRow { t, level, text });
+    }
+
+    /// A physical event (shown as a warning under `/events`).
+    pub fn event(&mut self, t: f64, text: String) {
+        self.texts.push(TextRow {
+            t,
+            level: "EVENT",
+            text,
+        });
+    }
+
+    /// The value references the recorder needs after each step.
+    pub fn wanted(&self) -> Vec<u32> {
+        self.logged.iter().map(|(vr, _)| *vr).collect()
+    }
+
+    /// One communication point: `values[i]` is the SI value of `wanted()[i]`;
+    /// `all` looks any variable up by name (for the schematic).
+    pub fn step(&mut self, t: f64, values: &[f64], solver: StepSolver, all: &dyn Fn(&str) -> f64) {
+        self.rows
+            .push(t, self.logged.iter().zip(values).map(|((_, f), v)| v / f));
+        self.solver.push(
+            t,
+            [
+                solver.last_h * 1e3,
+                solver.accepted as f64,
+                solver.rejected as f64,
+                solver.rhs_evals as f64,
+            ],
+        );
+        if let Some(draw) = self.schematic {
+            if self.scene_due(t) {
+                self.scenes.push((t, draw(all)));
+                self.last_scene = t;
+            }
+        }
+        if self.rows.len() >= BATCH_ROWS || self.texts.len() >= BATCH_ROWS {
+            self.send();
+        }
+    }
+
+    /// Is a schematic frame due at `t`? (At most one per `SCENE_INTERVAL`; a
+    /// rewind by fmi2SetFMUstate starts a new frame.)
+    pub fn scene_due(&self, t: f64) -> bool {
+        self.schematic.is_some()
+            && (t - self.last_scene >= SCENE_INTERVAL * (1.0 - 1e-9) || t < self.last_scene)
+    }
+
+    /// Names of the logged series, in order.
+    pub fn names(&self) -> &[&'static str] {
+        &self.names
+    }
+
+    /// Send what is buffered.
+    pub fn send(&mut self) {
+        #[cfg(feature = "rerun")]
+        {
+            let rows = self.rows.drain();
+            let solver = self.solver.drain();
+            let texts = std::mem::take(&mut self.texts);
+            let scenes = std::mem::take(&mut self.scenes);
+            self.sink.send(rows, solver, texts, scenes);
+        }
+    }
+
+    /// Send the rest, flush with a timeout and close the recording (footer written).
+    pub fn close(mut self) -> Result<(), String> {
+        self.send();
+        #[cfg(feature = "rerun")]
+        {
+            self.sink.close()
+        }
+        #[cfg(not(feature = "rerun"))]
+        {
+            Ok(())
+        }
+    }
+}

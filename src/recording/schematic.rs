@@ -1,0 +1,280 @@
+//! Animated 2D schematics drawn from a model's current values, as neutral
+//! shapes (the sink turns them into Rerun primitives). Canvas units are mm;
+//! displacements are exaggerated by the stated scales.
+
+/// A filled rectangle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rect {
+    pub center: [f32; 2],
+    pub half: [f32; 2],
+    pub color: [u8; 4],
+    pub label: String,
+}
+
+/// A polyline.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Line {
+    pub points: Vec<[f32; 2]>,
+    pub color: [u8; 4],
+}
+
+/// A flow arrow.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Arrow {
+    pub origin: [f32; 2],
+    pub vector: [f32; 2],
+    pub color: [u8; 4],
+    pub label: String,
+}
+
+/// One frame of a schematic.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    pub rects: Vec<Rect>,
+    pub lines: Vec<Line>,
+    pub arrows: Vec<Arrow>,
+}
+
+/// Static legend text shown with the schematic (the exaggeration scales).
+pub fn legend(model: &str) -> &'static str {
+    match model {
+        "ServoValve" => "ServoValve schematic (mm). Flapper displacement ×300, armature rotation ×300, spool displacement ×30; nozzle colour = back pressure (blue 0 → red p_S); arrows = port flows (10 mm = 10 L/min).",
+        "HydrostaticGuide" => "HydrostaticGuide schematic (mm). Heights ×200 (100 µm film = 20 mm), guide waviness and straight-surface height ×200, spool ×20; arrows = port and film flows (10 mm = 10 cm³/s).",
+        _ => "",
+    }
+}
+
+const GREY: [u8; 4] = [150, 150, 150, 255];
+const DARK: [u8; 4] = [70, 70, 80, 255];
+const STEEL: [u8; 4] = [120, 140, 170, 255];
+const OIL: [u8; 4] = [230, 180, 60, 200];
+const FLOW: [u8; 4] = [40, 160, 80, 255];
+
+/// Blue (0) → red (1) for a pressure fraction.
+fn pressure_color(fraction: f64) -> [u8; 4] {
+    let f = fraction.clamp(0.0, 1.0);
+    [(40.0 + 215.0 * f) as u8, 60, (255.0 - 215.0 * f) as u8, 255]
+}
+
+fn rect(c: [f64; 2], h: [f64; 2], color: [u8; 4], label: impl Into<String>) -> Rect {
+    Rect {
+        center: [c[0] as f32, c[1] as f32],
+        half: [h[0] as f32, h[1] as f32],
+        color,
+        label: label.into(),
+    }
+}
+
+fn line(points: &[[f64; 2]], color: [u8; 4]) -> Line {
+    Line {
+        points: points.iter().map(|p| [p[0] as f32, p[1] as f32]).collect(),
+        color,
+    }
+}
+
+fn arrow(o: [f64; 2], v: [f64; 2], label: impl Into<String>) -> Arrow {
+    Arrow {
+        origin: [o[0] as f32, o[1] as f32],
+        vector: [v[0] as f32, v[1] as f32],
+        color: FLOW,
+        label: label.into(),
+    }
+}
+
+/// ServoValve: torque motor armature, flapper between its nozzles, spool in its bore, port flows.
+pub fn valve(v: &dyn Fn(&str) -> f64) -> Scene {
+    let (x, y, ps) = (v("x_flapper"), v("y_spool"), v("p_S").max(1.0));
+    let gap = v("nozzle_gap_X");
+    let lf = v("arm_lf").max(1e-6);
+    let xs = x * 3e5; // ×300, m → mm
+    let theta_s = x / lf * 300.0;
+    let mut s = Scene::default();
+    // torque motor: poles and the armature rotating about the pin at (0, 40)
+    for (cx, cy) in [(-18.0, 46.0), (18.0, 46.0), (-18.0, 34.0), (18.0, 34.0)] {
+        s.rects.push(rect([cx, cy], [4.0, 2.0], DARK, ""));
+    }
+    let (c, sn) = (theta_s.cos(), theta_s.sin());
+    s.lines.push(line(
+        &[[-16.0 * c, 40.0 - 16.0 * sn], [16.0 * c, 40.0 + 16.0 * sn]],
+        STEEL,
+    ));
+    // flapper from the pin down to the nozzles
+    s.lines.push(line(&[[0.0, 40.0], [xs, 10.0]], STEEL));
+    // nozzles at ±(X·300) from the null flapper position
+    let g = gap * 3e5;
+    let (pl, pr) = (v("p_nozzle_left") / ps, v("p_nozzle_right") / ps);
+    s.rects.push(rect(
+        [-g - 3.0, 10.0],
+        [3.0, 1.2],
+        pressure_color(pl),
+        format!("p0 {:.1} bar", pl * ps / 1e5),
+    ));
+    s.rects.push(rect(
+        [g + 3.0, 10.0],
+        [3.0, 1.2],
+        pressure_color(pr),
+        format!("p0' {:.1} bar", pr * ps / 1e5),
+    ));
+    // spool in its bore (y ×30)
+    let ys = y * 3e4;
+    s.rects.push(rect([0.0, -20.0], [34.0, 6.0], GREY, "bore"));
+    s.rects.push(rect(
+        [ys, -20.0],
+        [28.0, 4.5],
+        STEEL,
+        format!("spool y {:.1} um", y * 1e6),
+    ));
+    for lx in [-22.0, 0.0, 22.0] {
+        s.rects.push(rect([ys + lx, -20.0], [3.0, 5.5], DARK, ""));
+    }
+    // end faces carrying the nozzle back pressures
+    s.rects
+        .push(rect([-36.0, -20.0], [2.0, 6.0], pressure_color(pl), ""));
+    s.rects
+        .push(rect([36.0, -20.0], [2.0, 6.0], pressure_color(pr), ""));
+    // ports and flows (10 mm per 10 L/min)
+    let scale = 1.0 / (1e-3 / 60.0);
+    let (qa, qb) = (v("Q_A") * scale, v("Q_B") * scale);
+    s.rects.push(rect([-11.0, -29.0], [3.0, 2.0], OIL, "A"));
+    s.rects.push(rect([11.0, -29.0], [3.0, 2.0], OIL, "B"));
+    s.rects.push(rect([0.0, -11.0], [3.0, 2.0], OIL, "P"));
+    s.arrows.push(arrow(
+        [-11.0, -31.0],
+        [0.0, -qa],
+        format!("Q_A {:.2} L/min", qa),
+    ));
+    s.arrows.push(arrow(
+        [11.0, -31.0],
+        [0.0, -qb],
+        format!("Q_B {:.2} L/min", qb),
+    ));
+    s
+}
+
+/// HydrostaticGuide: the table on its film over the (wavy) guide, the nozzle over
+/// the standard straight surface, the spool valve and the flows.
+pub fn guide(v: &dyn Fn(&str) -> f64) -> Scene {
+    let k = 2e5; // ×200, m → mm
+    let (w, hf, z) = (v("w_guide"), v("H_film"), v("z_ref"));
+    let p30 = v("P30").max(1.0);
+    let guide_y = w * k;
+    let table_bottom = guide_y + hf * k;
+    let mut s = Scene::default();
+    // guide and film
+    s.rects.push(rect(
+        [0.0, guide_y - 5.0],
+        [70.0, 5.0],
+        DARK,
+        format!("guide w {:.2} um", w * 1e6),
+    ));
+    s.rects.push(rect(
+        [0.0, guide_y + hf * k / 2.0],
+        [50.0, (hf * k / 2.0).max(0.05)],
+        OIL,
+        format!("film H {:.2} um", hf * 1e6),
+    ));
+    // table with its pocket
+    let p3 = v("P_pocket") / p30;
+    s.rects.push(rect(
+        [0.0, table_bottom + 12.0],
+        [60.0, 12.0],
+        STEEL,
+        format!("table h {:.2} um", v("h_table") * 1e6),
+    ));
+    s.rects.push(rect(
+        [0.0, table_bottom + 2.0],
+        [15.0, 2.0],
+        pressure_color(p3 / 2.0),
+        format!("P3 {:.3} kgf/cm2", v("P_pocket") / 98066.5),
+    ));
+    // standard straight surface below a bracket on the table, the nozzle gap X between
+    let gap = v("x_gap") * k;
+    let ref_y = table_bottom - 4.0 - gap;
+    let ref_shift = z * k;
+    s.lines
+        .push(line(&[[66.0, ref_y], [96.0, ref_y]], [200, 60, 60, 255]));
+    s.rects
+        .push(rect([80.0, table_bottom + 6.0], [3.0, 6.0], STEEL, ""));
+    s.rects.push(rect(
+        [80.0, table_bottom - 2.0],
+        [2.0, 2.0],
+        DARK,
+        format!(
+            "nozzle gap {:.1} um (z_ref {:.2} um → {:.1} mm)",
+            v("x_gap") * 1e6,
+            z * 1e6,
+            ref_shift
+        ),
+    ));
+    // spool valve beside the table (opening Y0 + y, ×20)
+    let y = v("y_spool") * 2e4;
+    s.rects.push(rect(
+        [-90.0, table_bottom + 12.0],
+        [14.0, 4.0],
+        GREY,
+        "valve",
+    ));
+    s.rects.push(rect(
+        [-90.0 + y, table_bottom + 12.0],
+        [10.0, 3.0],
+        STEEL,
+        format!("y {:.1} um", v("y_spool") * 1e6),
+    ));
+    // flows: 10 mm per 10 cm³/s
+    let q = 1e6;
+    s.arrows.push(arrow(
+        [-76.0, table_bottom + 4.0],
+        [v("Q_port") * q, 0.0],
+        format!("Q3 {:.2} cm3/s", v("Q_port") * 1e6),
+    ));
+    let qf = v("Q_film") * q / 2.0;
+    s.arrows
+        .push(arrow([-50.0, guide_y + hf * k / 2.0], [-qf, 0.0], ""));
+    s.arrows.push(arrow(
+        [50.0, guide_y + hf * k / 2.0],
+        [qf, 0.0],
+        format!("Q4 {:.2} cm3/s", v("Q_film") * 1e6),
+    ));
+    s
+}
+
+/// The schematic of a model, if it has one.
+pub fn for_model(model: &str) -> Option<fn(&dyn Fn(&str) -> f64) -> Scene> {
+    match model {
+        "ServoValve" => Some(valve),
+        "HydrostaticGuide" => Some(guide),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn valve_schematic_moves_with_the_state() {
+        let at = |x: f64, y: f64| {
+            move |n: &str| match n {
+                "x_flapper" => x,
+                "y_spool" => y,
+                "p_S" => 7e6,
+                "nozzle_gap_X" => 40e-6,
+                "arm_lf" => 0.015,
+                "p_nozzle_left" | "p_nozzle_right" => 3.5e6,
+                _ => 0.0,
+            }
+        };
+        let a = valve(&at(0.0, 0.0));
+        let b = valve(&at(10e-6, 100e-6));
+        // flapper tip ×300: 10 µm → 3 mm; spool ×30: 100 µm → 3 mm
+        assert!((b.lines[1].points[1][0] - 3.0).abs() < 1e-4);
+        let spool = |s: &Scene| {
+            s.rects
+                .iter()
+                .find(|r| r.label.starts_with("spool"))
+                .map(|r| r.center[0])
+        };
+        assert_eq!(spool(&a), Some(0.0));
+        assert!((spool(&b).unwrap_or(0.0) - 3.0).abs() < 1e-4);
+    }
+}

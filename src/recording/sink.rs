@@ -1,0 +1,291 @@
+//! The Rerun side of the recorder: one `RecordingStream` per instance, all
+//! data sent as columns on the `sim_time` timeline (no `log_time`, so files
+//! are reproducible), flushed with a timeout when closed.
+
+use super::buffer::{Columns, Series, TextRow};
+use super::schematic::Scene;
+use super::target::{probe, Target};
+use rerun::{
+    Arrows2D, Boxes2D, Color, LineStrips2D, Points2D, RecordingStream, RecordingStreamBuilder,
+    Scalars, SeriesLines, TextDocument, TextLog, TimeColumn,
+};
+use std::time::Duration;
+
+/// The timeline every row is on.
+pub const TIMELINE: &str = "sim_time";
+/// How long a close may wait for the data to reach its sink.
+const FLUSH_TIMEOUT: Duration = Duration::from_secs(5);
+
+pub struct RerunSink {
+    stream: Option<RecordingStream>,
+    grpc: bool,
+    series: Vec<String>,
+    root: String,
+    failed: Option<String>,
+}
+
+/// Rerun's 2D views point y down; the schematics are drawn y up.
+fn flip(p: [f32; 2]) -> [f32; 2] {
+    [p[0], -p[1]]
+}
+
+fn color(c: [u8; 4]) -> Color {
+    Color::from_unmultiplied_rgba(c[0], c[1], c[2], c[3])
+}
+
+fn err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+impl RerunSink {
+    pub fn open(
+        target: &Target,
+        model: &'static str,
+        instance: &str,
+        series: &[(u32, f64, Series)],
+        legend: &str,
+    ) -> Result<Self, String> {
+        let builder = RecordingStreamBuilder::new(model)
+            .recording_name(instance)
+            .default_enabled(true)
+            .enabled(true);
+        let (stream, grpc) = match target {
+            Target::File(path) => {
+                if let Some(dir) = std::path::Path::new(path)
+                    .parent()
+                    .filter(|d| !d.as_os_str().is_empty())
+                {
+                    if !dir.is_dir() {
+                        return Err(format!(
+                            "cannot write '{path}': directory {} does not exist",
+                            dir.display()
+                        ));
+                    }
+                }
+                // surface an unwritable path now, not in the writer thread
+                std::fs::OpenOptions::new()
+                    .create(true)
+                    .truncate(true)
+                    .write(true)
+                    .open(path)
+                    .map_err(|e| format!("cannot write '{path}': {e}"))?;
+                (builder.save(path).map_err(err)?, false)
+            }
+            Target::Grpc(url) => {
+                probe(url, Duration::from_millis(300))?;
+                (builder.connect_grpc_opts(url.clone()).map_err(err)?, true)
+            }
+        };
+        stream.set_log_time_enabled(false);
+        let root = series
+            .first()
+            .and_then(|(_, _, s)| s.entity.split('/').nth(1))
+            .map(|r| format!("/{r}"))
+            .unwrap_or_else(|| "/model".into());
+        for (_, _, s) in series {
+            stream
+                .log_static(
+                    s.entity.as_str(),
+                    &SeriesLines::new().with_names([s.label.as_str()]),
+                )
+                .map_err(err)?;
+        }
+        for (e, name) in [
+            ("/solver/h_last", "last accepted step [ms]"),
+            ("/solver/accepted", "accepted steps per communication step"),
+            ("/solver/rejected", "rejected steps per communication step"),
+            (
+                "/solver/rhs_evals",
+                "RHS evaluations per communication step",
+            ),
+        ] {
+            stream
+                .log_static(e, &SeriesLines::new().with_names([name]))
+                .map_err(err)?;
+        }
+        if !legend.is_empty() {
+            stream
+                .log_static(
+                    format!("{root}/schematic/legend"),
+                    &TextDocument::new(legend),
+                )
+                .map_err(err)?;
+            let short = legend.split(". ").nth(1).unwrap_or(legend);
+            stream
+                .log_static(
+                    format!("{root}/schematic/scale"),
+                    &Points2D::new([(-95.0f32, -60.0f32)])
+                        .with_labels([short])
+                        .with_radii([0.1f32]),
+                )
+                .map_err(err)?;
+        }
+        Ok(RerunSink {
+            stream: Some(stream),
+            grpc,
+            series: series.iter().map(|(_, _, s)| s.entity.clone()).collect(),
+            root,
+            failed: None,
+        })
+    }
+
+    fn try_send(
+        &self,
+        rows: Columns,
+        solver: Columns,
+        texts: Vec<TextRow>,
+        scenes: Vec<(f64, Scene)>,
+    ) -> Result<(), String> {
+        let Some(rec) = self.stream.as_ref() else {
+            return Ok(());
+        };
+        if !rows.is_empty() {
+            for (entity, values) in self.series.iter().zip(rows.values) {
+                let t = TimeColumn::new_duration_secs(TIMELINE, rows.times.iter().copied());
+                rec.send_columns(
+                    entity.as_str(),
+                    [t],
+                    Scalars::new(values)
+                        .columns_of_unit_batches()
+                        .map_err(err)?,
+                )
+                .map_err(err)?;
+            }
+        }
+        if !solver.is_empty() {
+            for (entity, values) in [
+                "/solver/h_last",
+                "/solver/accepted",
+                "/solver/rejected",
+                "/solver/rhs_evals",
+            ]
+            .iter()
+            .zip(solver.values)
+            {
+                let t = TimeColumn::new_duration_secs(TIMELINE, solver.times.iter().copied());
+                rec.send_columns(
+                    *entity,
+                    [t],
+                    Scalars::new(values)
+                        .columns_of_unit_batches()
+                        .map_err(err)?,
+                )
+                .map_err(err)?;
+            }
+        }
+        for (entity, rows) in [
+            (
+                "/fmi/calls",
+                texts
+                    .iter()
+                    .filter(|r| r.level != "EVENT")
+                    .collect::<Vec<_>>(),
+            ),
+            (
+                "/events",
+                texts
+                    .iter()
+                    .filter(|r| r.level == "EVENT")
+                    .collect::<Vec<_>>(),
+            ),
+        ] {
+            if rows.is_empty() {
+                continue;
+            }
+            let t = TimeColumn::new_duration_secs(TIMELINE, rows.iter().map(|r| r.t));
+            let levels: Vec<&str> = rows
+                .iter()
+                .map(|r| if r.level == "EVENT" { "WARN" } else { r.level })
+                .collect();
+            let cols = TextLog::update_fields()
+                .with_many_text(rows.iter().map(|r| r.text.as_str()))
+                .with_many_level(levels)
+                .columns_of_unit_batches()
+                .map_err(err)?;
+            rec.send_columns(entity, [t], cols).map_err(err)?;
+        }
+        if !scenes.is_empty() {
+            self.send_scenes(rec, &scenes)?;
+        }
+        Ok(())
+    }
+
+    fn send_scenes(&self, rec: &RecordingStream, scenes: &[(f64, Scene)]) -> Result<(), String> {
+        let times = || TimeColumn::new_duration_secs(TIMELINE, scenes.iter().map(|(t, _)| *t));
+        let rects: Vec<_> = scenes.iter().flat_map(|(_, s)| s.rects.iter()).collect();
+        let cols = Boxes2D::update_fields()
+            .with_centers(rects.iter().map(|r| flip(r.center)))
+            .with_half_sizes(rects.iter().map(|r| r.half))
+            .with_colors(rects.iter().map(|r| color(r.color)))
+            .with_labels(rects.iter().map(|r| r.label.as_str()))
+            .columns(scenes.iter().map(|(_, s)| s.rects.len()))
+            .map_err(err)?;
+        rec.send_columns(format!("{}/schematic/parts", self.root), [times()], cols)
+            .map_err(err)?;
+        let lines: Vec<_> = scenes.iter().flat_map(|(_, s)| s.lines.iter()).collect();
+        let cols = LineStrips2D::update_fields()
+            .with_strips(
+                lines
+                    .iter()
+                    .map(|l| l.points.iter().map(|p| flip(*p)).collect::<Vec<_>>()),
+            )
+            .with_colors(lines.iter().map(|l| color(l.color)))
+            .with_radii(lines.iter().map(|_| 0.6f32))
+            .columns(scenes.iter().map(|(_, s)| s.lines.len()))
+            .map_err(err)?;
+        rec.send_columns(format!("{}/schematic/links", self.root), [times()], cols)
+            .map_err(err)?;
+        let arrows: Vec<_> = scenes.iter().flat_map(|(_, s)| s.arrows.iter()).collect();
+        let cols = Arrows2D::update_fields()
+            .with_origins(arrows.iter().map(|a| flip(a.origin)))
+            .with_vectors(arrows.iter().map(|a| flip(a.vector)))
+            .with_colors(arrows.iter().map(|a| color(a.color)))
+            .with_labels(arrows.iter().map(|a| a.label.as_str()))
+            .columns(scenes.iter().map(|(_, s)| s.arrows.len()))
+            .map_err(err)?;
+        rec.send_columns(format!("{}/schematic/flows", self.root), [times()], cols)
+            .map_err(err)?;
+        Ok(())
+    }
+
+    /// Send a batch; the first failure is kept for the close (logging never stops the simulation).
+    pub fn send(
+        &mut self,
+        rows: Columns,
+        solver: Columns,
+        texts: Vec<TextRow>,
+        scenes: Vec<(f64, Scene)>,
+    ) {
+        if self.failed.is_some() {
+            return;
+        }
+        if let Err(e) = self.try_send(rows, solver, texts, scenes) {
+            self.failed = Some(e);
+        }
+    }
+
+    /// Flush with a timeout and drop the stream (which writes the file's footer).
+    pub fn close(&mut self) -> Result<(), String> {
+        let Some(rec) = self.stream.take() else {
+            return Ok(());
+        };
+        let flushed = rec.flush_with_timeout(FLUSH_TIMEOUT);
+        match (&flushed, self.grpc) {
+            (Err(_), true) => {
+                // a gRPC sink that cannot flush may block its drop forever: leak it instead
+                std::mem::forget(rec);
+            }
+            _ => drop(rec),
+        }
+        if let Some(e) = self.failed.take() {
+            return Err(format!("some data was not recorded: {e}"));
+        }
+        flushed.map_err(|e| format!("flush failed: {e}"))
+    }
+}
+
+impl Drop for RerunSink {
+    fn drop(&mut self) {
+        let _ = self.close();
+    }
+}

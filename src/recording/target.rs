@@ -1,0 +1,115 @@
+//! Where a recording goes: parsed from the `rerun_recording` parameter or the
+//! `HYDROSERVO_RERUN` environment variable.
+
+use std::net::{SocketAddr, TcpStream, ToSocketAddrs};
+use std::time::Duration;
+
+/// The environment variable that switches recording on for unmodified hosts.
+pub const ENV_VAR: &str = "HYDROSERVO_RERUN";
+
+/// A recording destination.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// Write an `.rrd` file.
+    File(String),
+    /// Stream to a running viewer's gRPC proxy (`rerun+http://host:port/proxy`).
+    Grpc(String),
+}
+
+/// Parse the parameter (falling back to the environment when it is empty).
+/// `Ok(None)` = recording off.
+pub fn resolve(parameter: &str, env: Option<String>) -> Result<Option<Target>, String> {
+    let value = if parameter.trim().is_empty() {
+        env.unwrap_or_default()
+    } else {
+        parameter.to_string()
+    };
+    let v = value.trim();
+    if v.is_empty() {
+        return Ok(None);
+    }
+    if v.starts_with("rerun+http://") || v.starts_with("rerun+https://") {
+        return Ok(Some(Target::Grpc(v.to_string())));
+    }
+    if v.ends_with(".rrd") {
+        return Ok(Some(Target::File(v.to_string())));
+    }
+    Err(format!(
+        "rerun_recording = '{v}': expected a path ending in .rrd or a rerun+http://host:port/proxy URL"
+    ))
+}
+
+/// Host and port of a `rerun+http://host:port/...` URL.
+fn host_port(url: &str) -> Option<String> {
+    let rest = url.split("://").nth(1)?;
+    let hp = rest.split('/').next()?;
+    Some(if hp.contains(':') {
+        hp.to_string()
+    } else {
+        format!("{hp}:80")
+    })
+}
+
+/// Is a viewer listening? A short TCP connect, so a missing viewer never blocks the host.
+pub fn probe(url: &str, timeout: Duration) -> Result<(), String> {
+    let hp = host_port(url).ok_or_else(|| format!("cannot read host:port from '{url}'"))?;
+    let addrs: Vec<SocketAddr> = hp
+        .to_socket_addrs()
+        .map_err(|e| format!("cannot resolve {hp}: {e}"))?
+        .collect();
+    for a in &addrs {
+        if TcpStream::connect_timeout(a, timeout).is_ok() {
+            return Ok(());
+        }
+    }
+    Err(format!("no viewer listening at {hp}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parameter_wins_over_environment_and_empty_is_off() {
+        assert_eq!(resolve("", None), Ok(None));
+        assert_eq!(resolve("  ", Some(String::new())), Ok(None));
+        assert_eq!(
+            resolve("", Some("a.rrd".into())),
+            Ok(Some(Target::File("a.rrd".into())))
+        );
+        assert_eq!(
+            resolve("b.rrd", Some("a.rrd".into())),
+            Ok(Some(Target::File("b.rrd".into())))
+        );
+        assert_eq!(
+            resolve("rerun+http://127.0.0.1:9876/proxy", None),
+            Ok(Some(Target::Grpc(
+                "rerun+http://127.0.0.1:9876/proxy".into()
+            )))
+        );
+        assert!(resolve("recording.txt", None).is_err());
+    }
+
+    #[test]
+    fn probe_fails_fast_on_a_closed_port() {
+        // bind then drop: the port is (almost certainly) closed now
+        let port = std::net::TcpListener::bind("127.0.0.1:0")
+            .and_then(|l| l.local_addr())
+            .map(|a| a.port())
+            .unwrap_or(1);
+        let t = std::time::Instant::now();
+        let r = probe(
+            &format!("rerun+http://127.0.0.1:{port}/proxy"),
+            Duration::from_millis(200),
+        );
+        assert!(r.is_err());
+        assert!(t.elapsed() < Duration::from_secs(2));
+        let l = std::net::TcpListener::bind("127.0.0.1:0").expect("bind");
+        let port = l.local_addr().expect("addr").port();
+        assert!(probe(
+            &format!("rerun+http://127.0.0.1:{port}/proxy"),
+            Duration::from_millis(200)
+        )
+        .is_ok());
+    }
+}
