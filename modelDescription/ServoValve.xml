@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{97fe2918-d1b2-a7bf-5838-06d260a7e2c4}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{1f294786-5e1f-e6e6-f535-f5ff79cd9ff8}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ServoValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -53,6 +53,10 @@
       <BaseUnit m="1" s="-1"/>
       <DisplayUnit name="mm/s" factor="1000"/>
     </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kgf/cm" factor="0.0010197162129779282"/>
+    </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
@@ -72,6 +76,10 @@
     <Unit name="Wb">
       <BaseUnit kg="1" m="2" s="-2" A="-1"/>
       <DisplayUnit name="Mx" factor="100000000"/>
+    </Unit>
+    <Unit name="m/A">
+      <BaseUnit m="1" A="-1"/>
+      <DisplayUnit name="um/mA" factor="1000"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -121,218 +129,244 @@
       <String start=""/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="rel_tol" valueReference="9" description="Relative tolerance of the internal Rosenbrock (RODAS4) integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-12" max="0.1" start="1e-6"/>
+    <ScalarVariable name="rerun_recording_id" valueReference="9" description="Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="phi_m" valueReference="10" description="Total permanent-magnet flux through the pole gaps, eq. (1) (gives 1.5 kgf attraction per pole at null)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Wb" displayUnit="Mx" start="8.6e-5"/>
+    <ScalarVariable name="rerun_entity_root" valueReference="10" description="Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other; with a prefix the instance sends no blueprint of its own" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="gap_Xg" valueReference="11" description="Pole gap length, one side, at null (Xg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0005"/>
+    <ScalarVariable name="rel_tol" valueReference="11" description="Relative tolerance of the internal Rosenbrock (RODAS4) integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-12" max="0.1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="pole_area_S" valueReference="12" description="Pole face area S" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" displayUnit="cm2" start="5e-5"/>
+    <ScalarVariable name="phi_m" valueReference="12" description="Total permanent-magnet flux through the pole gaps, eq. (1) (gives 1.5 kgf attraction per pole at null)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Wb" displayUnit="Mx" start="8.6e-5"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="coil_turns_n" valueReference="13" description="Turns n of each coil, eq. (9)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="342"/>
+    <ScalarVariable name="gap_Xg" valueReference="13" description="Pole gap length, one side, at null (Xg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0005"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="arm_lg" valueReference="14" description="Pin axis to pole-gap centre (lg), eq. (22)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.005"/>
+    <ScalarVariable name="pole_area_S" valueReference="14" description="Pole face area S" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="arm_lf" valueReference="15" description="Pin axis to nozzle (lf), eq. (25)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.015"/>
+    <ScalarVariable name="coil_turns_n" valueReference="15" description="Turns n of each coil, eq. (9)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="342"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="inertia_J" valueReference="16" description="Armature-flapper inertia about the pin, eq. (22) (sets the 400 Hz natural frequency)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="9.32e-7"/>
+    <ScalarVariable name="arm_lg" valueReference="16" description="Pin axis to pole-gap centre (lg), eq. (22)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.005"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="damping_bf" valueReference="17" description="Flapper viscous coefficient bf (damping ratio 0.15)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="0.0007"/>
+    <ScalarVariable name="arm_lf" valueReference="17" description="Pin axis to nozzle (lf), eq. (25)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.015"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="pin_stiffness_kP" valueReference="18" description="Torsion stiffness kP of the pin (twice the magnetic negative spring)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="11.77"/>
+    <ScalarVariable name="inertia_J" valueReference="18" description="Armature-flapper inertia about the pin, eq. (22) (sets the 400 Hz natural frequency)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="9.32e-7"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="i_coercive" valueReference="19" description="Coercive current of the armature iron: half-width of the magnetic hysteresis (play) band (Fig. 9: ~5 % loop)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="A" displayUnit="mA" min="0" start="0.0005"/>
+    <ScalarVariable name="damping_bf" valueReference="19" description="Flapper viscous coefficient bf (damping ratio 0.15)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0" start="0.0007"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="tau_eddy" valueReference="20" description="Eddy-current relaxation time of the armature magnetisation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="5e-5"/>
+    <ScalarVariable name="pin_stiffness_kP" valueReference="20" description="Torsion stiffness kP of the pin (twice the magnetic negative spring)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="11.77"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="rho" valueReference="21" description="Oil density (the oil of Takeshita et al., 9.10e-4 kgf/cm3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="910"/>
+    <ScalarVariable name="i_coercive" valueReference="21" description="Coercive current of the armature iron: half-width of the magnetic hysteresis (play) band (Fig. 9: ~5 % loop)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" displayUnit="mA" min="0" start="0.0005"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="nozzle_d1" valueReference="22" description="Nozzle diameter d1, eq. (27)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0005"/>
+    <ScalarVariable name="tau_eddy" valueReference="22" description="Eddy-current relaxation time of the armature magnetisation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="5e-5"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="nozzle_gap_X" valueReference="23" description="Nozzle-flapper gap at null X, eq. (27)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" start="3.9999999999999996e-5"/>
+    <ScalarVariable name="rho" valueReference="23" description="Oil density (the oil of Takeshita et al., 9.10e-4 kgf/cm3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="910"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="alpha_1" valueReference="24" description="Nozzle-flapper flow coefficient alpha1" causality="parameter" variability="fixed" initial="exact">
-      <Real max="1" start="0.6"/>
-    </ScalarVariable>
-    <!-- index 26 -->
-    <ScalarVariable name="orifice_d0" valueReference="25" description="Spool passage diameter at the control orifice d0, eq. (26)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nozzle_d1" valueReference="24" description="Nozzle diameter d1, eq. (27)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0005"/>
     </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="nozzle_gap_X" valueReference="25" description="Nozzle-flapper gap at null X, eq. (27)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="3.9999999999999996e-5"/>
+    </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="alpha_0" valueReference="26" description="Control-orifice flow coefficient alpha0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_1" valueReference="26" description="Nozzle-flapper flow coefficient alpha1" causality="parameter" variability="fixed" initial="exact">
       <Real max="1" start="0.6"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="cone_theta" valueReference="27" description="Half-angle theta of the conical control orifice (sin theta = 0.1 from design rule (40))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" max="1.5" start="0.100167421"/>
+    <ScalarVariable name="orifice_d0" valueReference="27" description="Spool passage diameter at the control orifice d0, eq. (26)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0005"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="stroke_Y" valueReference="28" description="Control-orifice opening at null Y (one-side spool stroke scale), eq. (26)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0004"/>
+    <ScalarVariable name="alpha_0" valueReference="28" description="Control-orifice flow coefficient alpha0" causality="parameter" variability="fixed" initial="exact">
+      <Real max="1" start="0.6"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="face_area_A" valueReference="29" description="Spool end-face area A carrying the nozzle back pressure, eq. (29)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" displayUnit="mm2" start="1.45e-5"/>
+    <ScalarVariable name="cone_theta" valueReference="29" description="Half-angle theta of the conical control orifice (sin theta = 0.1 from design rule (40))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" max="1.5" start="0.100167421"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="spool_mass_m" valueReference="30" description="Spool mass m, eq. (30)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" displayUnit="g" start="0.0055"/>
+    <ScalarVariable name="stroke_Y" valueReference="30" description="Control-orifice opening at null Y (one-side spool stroke scale), eq. (26)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0004"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="spool_damping_b" valueReference="31" description="Spool viscous coefficient b (oil shear in the 5 um radial clearance), eq. (30)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="1"/>
+    <ScalarVariable name="face_area_A" valueReference="31" description="Spool end-face area A carrying the nozzle back pressure, eq. (29)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="mm2" start="1.45e-5"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="lock_friction" valueReference="32" description="Coulomb (hydraulic-lock) friction of the spool as a fraction of A*(p_S - p_T): causes the +-2 mA dead band" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.028"/>
+    <ScalarVariable name="spool_mass_m" valueReference="32" description="Spool mass m, eq. (30)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="g" start="0.0055"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="v_stick" valueReference="33" description="Regularisation velocity of the Coulomb friction (creep speed scale when stuck)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="5e-7"/>
+    <ScalarVariable name="spool_damping_b" valueReference="33" description="Spool viscous coefficient b (oil shear in the 5 um radial clearance), eq. (30)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="kinetic_ratio" valueReference="34" description="Kinetic (sliding) friction as a fraction of the static (breakaway) friction" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.3"/>
+    <ScalarVariable name="lock_friction" valueReference="34" description="Coulomb (hydraulic-lock) friction of the spool as a fraction of A*(p_S - p_T): causes the +-2 mA dead band" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.028"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="v_stribeck" valueReference="35" description="Stribeck velocity: the friction falls from static to kinetic over this sliding speed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.005"/>
+    <ScalarVariable name="v_stick" valueReference="35" description="Regularisation velocity of the Coulomb friction (creep speed scale when stuck)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="5e-7"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="spool_stop" valueReference="36" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.00025"/>
+    <ScalarVariable name="kinetic_ratio" valueReference="36" description="Kinetic (sliding) friction as a fraction of the static (breakaway) friction" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.3"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="bulk_modulus" valueReference="37" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="1400000000"/>
+    <ScalarVariable name="v_stribeck" valueReference="37" description="Stribeck velocity: the friction falls from static to kinetic over this sliding speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.005"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="chamber_volume" valueReference="38" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="3e-7"/>
+    <ScalarVariable name="spool_stop" valueReference="38" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.00025"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="port_width_w" valueReference="39" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.021"/>
+    <ScalarVariable name="bulk_modulus" valueReference="39" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="1400000000"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="lap" valueReference="40" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="-0.0002" max="0.0002" start="0"/>
+    <ScalarVariable name="chamber_volume" valueReference="40" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="3e-7"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="radial_clearance" valueReference="41" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" start="2e-6"/>
+    <ScalarVariable name="port_width_w" valueReference="41" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.021"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="Cd_main" valueReference="42" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact">
-      <Real max="1" start="0.61"/>
+    <ScalarVariable name="lap" valueReference="42" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="-0.0002" max="0.0002" start="0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="x_flapper" valueReference="43" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="radial_clearance" valueReference="43" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" start="2e-6"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="y_spool" valueReference="44" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="Cd_main" valueReference="44" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact">
+      <Real max="1" start="0.61"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="v_spool" valueReference="45" description="Spool velocity" causality="output" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s"/>
+    <ScalarVariable name="lin_flapper_fn" valueReference="45" description="Linear theory, eq. (24): flapper natural frequency sqrt((kP - magnetic spring)/J)/(2 pi)" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="p_nozzle_left" valueReference="46" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    <ScalarVariable name="lin_flapper_zeta" valueReference="46" description="Linear theory, eq. (24): flapper damping ratio" causality="calculatedParameter" variability="fixed">
+      <Real/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="p_nozzle_right" valueReference="47" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    <ScalarVariable name="lin_spool_k" valueReference="47" description="Linear theory, eq. (41): hydraulic spool stiffness A ps / Y" causality="calculatedParameter" variability="fixed">
+      <Real unit="N/m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="Q_A" valueReference="48" description="Flow out of port A into the load" causality="output" variability="continuous">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="lin_spool_c" valueReference="48" description="Linear theory, eq. (41): spool damping b + A^2 sqrt(rho ps)/(pi alpha1 d1 X)" causality="calculatedParameter" variability="fixed">
+      <Real unit="N.s/m"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="Q_B" valueReference="49" description="Flow out of port B into the load" causality="output" variability="continuous">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="lin_gain_y_per_i" valueReference="49" description="Linear theory, eqs. (24)(25)(41) = printed (43)/X: static spool displacement per differential current" causality="calculatedParameter" variability="fixed">
+      <Real unit="m/A" displayUnit="um/mA"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="Q_pilot" valueReference="50" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="x_flapper" valueReference="50" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="Q_supply" valueReference="51" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="y_spool" valueReference="51" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="F_magnetic" valueReference="52" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous">
-      <Real unit="N" displayUnit="kgf"/>
+    <ScalarVariable name="v_spool" valueReference="52" description="Spool velocity" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="F_pole_1" valueReference="53" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous">
-      <Real unit="N" displayUnit="kgf"/>
+    <ScalarVariable name="p_nozzle_left" valueReference="53" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="F_pole_2" valueReference="54" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous">
-      <Real unit="N" displayUnit="kgf"/>
+    <ScalarVariable name="p_nozzle_right" valueReference="54" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="i_magnetic" valueReference="55" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous">
-      <Real unit="A" displayUnit="mA"/>
+    <ScalarVariable name="Q_A" valueReference="55" description="Flow out of port A into the load" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="F_friction" valueReference="56" description="Coulomb friction force on the spool" causality="output" variability="continuous">
+    <ScalarVariable name="Q_B" valueReference="56" description="Flow out of port B into the load" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="Q_pilot" valueReference="57" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="Q_supply" valueReference="58" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="F_magnetic" valueReference="59" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="F_pole_1" valueReference="60" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="F_pole_2" valueReference="61" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="i_magnetic" valueReference="62" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous">
+      <Real unit="A" displayUnit="mA"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="F_friction" valueReference="63" description="Coulomb friction force on the spool" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="44" dependencies="" dependenciesKind=""/>
-      <Unknown index="45" dependencies="" dependenciesKind=""/>
-      <Unknown index="46" dependencies="" dependenciesKind=""/>
-      <Unknown index="47" dependencies="2 3" dependenciesKind="dependent dependent"/>
-      <Unknown index="48" dependencies="2 3" dependenciesKind="dependent dependent"/>
-      <Unknown index="49" dependencies="2 3 4" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="50" dependencies="2 3 5" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="51" dependencies="2 3" dependenciesKind="dependent dependent"/>
-      <Unknown index="52" dependencies="2 3 4 5" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="" dependenciesKind=""/>
+      <Unknown index="52" dependencies="" dependenciesKind=""/>
       <Unknown index="53" dependencies="" dependenciesKind=""/>
-      <Unknown index="54" dependencies="" dependenciesKind=""/>
-      <Unknown index="55" dependencies="" dependenciesKind=""/>
-      <Unknown index="56" dependencies="" dependenciesKind=""/>
-      <Unknown index="57" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="54" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="55" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="56" dependencies="2 3 4" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="57" dependencies="2 3 5" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="58" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="59" dependencies="2 3 4 5" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="" dependenciesKind=""/>
+      <Unknown index="61" dependencies="" dependenciesKind=""/>
+      <Unknown index="62" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="2 3" dependenciesKind="dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
@@ -345,6 +379,13 @@
       <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -256,6 +256,24 @@ pub const UNITS: &[UnitDef] = &[
         rad: 0,
         display: &[],
     },
+    UnitDef {
+        name: "m/A",
+        kg: 0,
+        m: 1,
+        s: 0,
+        a: -1,
+        rad: 0,
+        display: &[("um/mA", 1e-3)],
+    },
+    UnitDef {
+        name: "s2",
+        kg: 0,
+        m: 0,
+        s: 2,
+        a: 0,
+        rad: 0,
+        display: &[],
+    },
 ];
 
 /// Look up a unit definition by name.

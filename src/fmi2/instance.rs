@@ -4,7 +4,7 @@
 use super::types::*;
 use crate::model::{Event, Severity};
 use crate::model_description::LOG_CATEGORIES;
-use crate::recording::{target, Recorder, StepSolver};
+use crate::recording::{target, Placement, Recorder, StepSolver};
 use crate::registry::Slave;
 use crate::simulation::CallError;
 use crate::solver::SolverStats;
@@ -115,22 +115,30 @@ impl Instance {
     pub fn open_recorder(&mut self) {
         self.close_recorder();
         let vars = self.slave.variables();
-        let param = vars
-            .iter()
-            .find(|v| v.name == "rerun_recording" && v.var_type() == VarType::String)
-            .and_then(|v| self.slave.get_string(&[v.vr]).ok())
-            .and_then(|mut s| s.pop())
-            .unwrap_or_default();
+        let mut string_param = |name: &str| {
+            vars.iter()
+                .find(|v| v.name == name && v.var_type() == VarType::String)
+                .and_then(|v| self.slave.get_string(&[v.vr]).ok())
+                .and_then(|mut s| s.pop())
+                .unwrap_or_default()
+        };
+        let param = string_param("rerun_recording");
+        let placement = Placement {
+            recording_id: string_param("rerun_recording_id"),
+            entity_root: string_param("rerun_entity_root"),
+        };
         let env = std::env::var(target::ENV_VAR).ok();
         match target::resolve(&param, env) {
             Ok(None) => {}
-            Ok(Some(t)) => match Recorder::open(&t, self.slave.model_name(), &self.name, vars) {
-                Ok(r) => {
-                    self.recorder = Some(r);
-                    self.log(FMI2_OK, "logEvents", &format!("recording to {t:?}"));
+            Ok(Some(t)) => {
+                match Recorder::open(&t, self.slave.model_name(), &self.name, vars, &placement) {
+                    Ok(r) => {
+                        self.recorder = Some(r);
+                        self.log(FMI2_OK, "logEvents", &format!("recording to {t:?}"));
+                    }
+                    Err(e) => self.warn(&format!("Rerun recording off: {e}")),
                 }
-                Err(e) => self.warn(&format!("Rerun recording off: {e}")),
-            },
+            }
             Err(e) => self.warn(&format!("Rerun recording off: {e}")),
         }
     }

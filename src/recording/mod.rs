@@ -10,6 +10,8 @@
 //! a clear message and the simulation runs unchanged.
 
 pub mod buffer;
+#[cfg(feature = "rerun")]
+pub mod layout;
 pub mod schematic;
 #[cfg(feature = "rerun")]
 mod sink;
@@ -35,6 +37,15 @@ pub struct StepSolver {
     pub rhs_evals: u64,
 }
 
+/// How an instance's recording is named and placed.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Placement {
+    /// Recording id shared with other writers ("" = a fresh one).
+    pub recording_id: String,
+    /// Prefix of every entity path ("" = none).
+    pub entity_root: String,
+}
+
 /// A recording owned by one instance.
 pub struct Recorder {
     #[cfg(feature = "rerun")]
@@ -48,7 +59,7 @@ pub struct Recorder {
     texts: Vec<TextRow>,
     scenes: Vec<(f64, Scene)>,
     last_scene: f64,
-    schematic: Option<fn(&dyn Fn(&str) -> f64) -> Scene>,
+    schematic: Option<schematic::Draw>,
 }
 
 /// The series a model logs: its inputs and outputs, in display units.
@@ -82,17 +93,31 @@ impl Recorder {
         model: &'static str,
         instance: &str,
         vars: &'static [Var],
+        placement: &Placement,
     ) -> Result<Self, String> {
-        let series = series_of(vars);
+        let root = placement.entity_root.trim_end_matches('/');
+        if !root.is_empty() && !root.starts_with('/') {
+            return Err(format!("rerun_entity_root '{root}' must start with '/'"));
+        }
+        let mut series = series_of(vars);
+        for (_, _, s) in series.iter_mut() {
+            s.entity = format!("{root}{}", s.entity);
+        }
         #[cfg(not(feature = "rerun"))]
         {
-            let _ = (target, instance, &series);
+            let _ = (target, instance, &series, placement);
             Err("this binary was built without the `rerun` feature: recording is off".into())
         }
         #[cfg(feature = "rerun")]
         {
-            let sink =
-                sink::RerunSink::open(target, model, instance, &series, schematic::legend(model))?;
+            let sink = sink::RerunSink::open(
+                target,
+                model,
+                instance,
+                &series,
+                schematic::legend(model),
+                placement,
+            )?;
             Ok(Recorder {
                 sink,
                 model,

@@ -238,8 +238,11 @@ pub fn guide(v: &dyn Fn(&str) -> f64) -> Scene {
     s
 }
 
+/// Draws a scene from a lookup of the model's values by name.
+pub type Draw = fn(&dyn Fn(&str) -> f64) -> Scene;
+
 /// The schematic of a model, if it has one.
-pub fn for_model(model: &str) -> Option<fn(&dyn Fn(&str) -> f64) -> Scene> {
+pub fn for_model(model: &str) -> Option<Draw> {
     match model {
         "ServoValve" => Some(valve),
         "HydrostaticGuide" => Some(guide),

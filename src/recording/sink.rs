@@ -16,7 +16,16 @@ pub const TIMELINE: &str = "sim_time";
 /// How long a close may wait for the data to reach its sink.
 const FLUSH_TIMEOUT: Duration = Duration::from_secs(5);
 
+/// Solver series (under the entity prefix).
+const SOLVER: [&str; 4] = [
+    "/solver/h_last",
+    "/solver/accepted",
+    "/solver/rejected",
+    "/solver/rhs_evals",
+];
+
 pub struct RerunSink {
+    prefix: String,
     stream: Option<RecordingStream>,
     grpc: bool,
     series: Vec<String>,
@@ -44,11 +53,29 @@ impl RerunSink {
         instance: &str,
         series: &[(u32, f64, Series)],
         legend: &str,
+        placement: &super::Placement,
     ) -> Result<Self, String> {
-        let builder = RecordingStreamBuilder::new(model)
+        let prefix = placement.entity_root.trim_end_matches('/').to_string();
+        // the model's root (/valve, /guide) under the optional prefix
+        let model_root = series
+            .first()
+            .and_then(|(_, _, s)| s.entity.strip_prefix(prefix.as_str()))
+            .and_then(|e| e.split('/').nth(1))
+            .map(|r| format!("{prefix}/{r}"))
+            .unwrap_or_else(|| format!("{prefix}/model"));
+        let root = model_root;
+        let mut builder = RecordingStreamBuilder::new(model)
             .recording_name(instance)
             .default_enabled(true)
             .enabled(true);
+        if !placement.recording_id.is_empty() {
+            builder = builder
+                .recording_id(placement.recording_id.clone())
+                .send_properties(true);
+        }
+        if prefix.is_empty() {
+            builder = builder.with_blueprint(super::layout::blueprint(&root, series));
+        }
         let (stream, grpc) = match target {
             Target::File(path) => {
                 if let Some(dir) = std::path::Path::new(path)
@@ -77,11 +104,6 @@ impl RerunSink {
             }
         };
         stream.set_log_time_enabled(false);
-        let root = series
-            .first()
-            .and_then(|(_, _, s)| s.entity.split('/').nth(1))
-            .map(|r| format!("/{r}"))
-            .unwrap_or_else(|| "/model".into());
         for (_, _, s) in series {
             stream
                 .log_static(
@@ -90,17 +112,18 @@ impl RerunSink {
                 )
                 .map_err(err)?;
         }
-        for (e, name) in [
-            ("/solver/h_last", "last accepted step [ms]"),
-            ("/solver/accepted", "accepted steps per communication step"),
-            ("/solver/rejected", "rejected steps per communication step"),
-            (
-                "/solver/rhs_evals",
-                "RHS evaluations per communication step",
-            ),
-        ] {
+        let names = [
+            "last accepted step [ms]",
+            "accepted steps per communication step",
+            "rejected steps per communication step",
+            "RHS evaluations per communication step",
+        ];
+        for (e, name) in SOLVER.iter().zip(names) {
             stream
-                .log_static(e, &SeriesLines::new().with_names([name]))
+                .log_static(
+                    format!("{prefix}{e}"),
+                    &SeriesLines::new().with_names([name]),
+                )
                 .map_err(err)?;
         }
         if !legend.is_empty() {
@@ -110,7 +133,11 @@ impl RerunSink {
                     &TextDocument::new(legend),
                 )
                 .map_err(err)?;
-            let short = legend.split(". ").nth(1).unwrap_or(legend);
+            let short = legend
+                .split(". ")
+                .nth(1)
+                .and_then(|s| s.split(';').next())
+                .unwrap_or(legend);
             stream
                 .log_static(
                     format!("{root}/schematic/scale"),
@@ -121,6 +148,7 @@ impl RerunSink {
                 .map_err(err)?;
         }
         Ok(RerunSink {
+            prefix,
             stream: Some(stream),
             grpc,
             series: series.iter().map(|(_, _, s)| s.entity.clone()).collect(),
@@ -153,18 +181,10 @@ impl RerunSink {
             }
         }
         if !solver.is_empty() {
-            for (entity, values) in [
-                "/solver/h_last",
-                "/solver/accepted",
-                "/solver/rejected",
-                "/solver/rhs_evals",
-            ]
-            .iter()
-            .zip(solver.values)
-            {
+            for (entity, values) in SOLVER.iter().zip(solver.values) {
                 let t = TimeColumn::new_duration_secs(TIMELINE, solver.times.iter().copied());
                 rec.send_columns(
-                    *entity,
+                    format!("{}{entity}", self.prefix),
                     [t],
                     Scalars::new(values)
                         .columns_of_unit_batches()
@@ -175,14 +195,14 @@ impl RerunSink {
         }
         for (entity, rows) in [
             (
-                "/fmi/calls",
+                format!("{}/fmi/calls", self.prefix),
                 texts
                     .iter()
                     .filter(|r| r.level != "EVENT")
                     .collect::<Vec<_>>(),
             ),
             (
-                "/events",
+                format!("{}/events", self.prefix),
                 texts
                     .iter()
                     .filter(|r| r.level == "EVENT")
@@ -202,7 +222,7 @@ impl RerunSink {
                 .with_many_level(levels)
                 .columns_of_unit_batches()
                 .map_err(err)?;
-            rec.send_columns(entity, [t], cols).map_err(err)?;
+            rec.send_columns(entity.as_str(), [t], cols).map_err(err)?;
         }
         if !scenes.is_empty() {
             self.send_scenes(rec, &scenes)?;

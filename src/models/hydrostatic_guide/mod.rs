@@ -297,6 +297,12 @@ impl Model for HydrostaticGuide {
         set(G::spool_preload, p.preload);
         set(G::alpha_3, p.alpha3);
         set(G::kappa, p.kappa);
+        let lin = coefficients::coefficients(p, &coefficients::OperatingPoint::model(p));
+        set(G::lin_K1, lin.k1);
+        set(G::lin_T1, lin.t1);
+        set(G::lin_A, lin.a);
+        set(G::lin_B, lin.b);
+        set(G::lin_C, lin.c);
         set(G::h_table, x[0]);
         set(G::v_table, x[1]);
         set(G::H_film, hf);

@@ -259,11 +259,33 @@ impl Model for ServoValve {
         set(V::F_pole_2, forces.f2);
         set(V::i_magnetic, x[4]);
         set(V::F_friction, pilot::friction_force(p, u.ps, u.pt, x[3]));
+        let lin = linear_theory(p, u.ps);
+        set(V::lin_flapper_fn, lin[0]);
+        set(V::lin_flapper_zeta, lin[1]);
+        set(V::lin_spool_k, lin[2]);
+        set(V::lin_spool_c, lin[3]);
+        set(V::lin_gain_y_per_i, lin[4]);
     }
 
     fn solver_stats(&self) -> SolverStats {
         self.solver.stats
     }
+}
+
+/// The paper's linear theory for parameters `p` at supply `ps`: flapper natural
+/// frequency [Hz] and damping ratio (eq. (24)), spool stiffness A·ps/Y and damping
+/// (eq. (41)), and the static gain Δy/Δi of (24)·(25)·(41) [m/A].
+pub fn linear_theory(p: &ValveParams, ps: f64) -> [f64; 5] {
+    let k_net = p.net_stiffness();
+    let fn_hz = (k_net / p.j).sqrt() / (2.0 * std::f64::consts::PI);
+    let zeta = p.bf / (2.0 * (k_net * p.j).sqrt());
+    let k_s = p.a_face * ps / p.y0;
+    let c_s = p.b
+        + p.a_face.powi(2) * (p.rho * ps).sqrt() / (std::f64::consts::PI * p.alpha1 * p.d1 * p.x0);
+    let theta_per_i =
+        2.0 * p.lg * p.k_phi() * p.phi_m * 2.0 * torque_motor::coil_flux(p, 1.0) / k_net;
+    let gain = theta_per_i * p.lf * p.y0 / p.x0;
+    [fn_hz, zeta, k_s, c_s, gain]
 }
 
 impl ServoValve {
