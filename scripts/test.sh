@@ -11,8 +11,13 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.txt
 
+.venv/bin/rerun analytics disable >/dev/null 2>&1 || true
+
 cargo fmt --all -- --check
 cargo clippy --release --workspace --all-targets -- -D warnings
 cargo test --release --workspace
-cargo run --release -p fmu -- --no-demo
+# build everything once with the workspace's unified features, then run the
+# packager binary itself (a `cargo run -p fmu` would resolve features anew)
+cargo build --release --workspace
+"${CARGO_TARGET_DIR:-target}/release/fmu" --no-demo
 .venv/bin/python -m pytest tests/python -q

@@ -22,7 +22,7 @@ fn build_cdylib() -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
     cmd.current_dir(workspace_root())
-        .args(["build", "--lib", "-p", "hydroservo"]);
+        .args(["build", "--workspace"]);
     if release {
         cmd.arg("--release");
     }

@@ -755,7 +755,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     call(
         c,
         "fmi2DoStep",
-        || format!("{currentCommunicationPoint}, {communicationStepSize}"),
+        || format!("t = {currentCommunicationPoint:.6}, h = {communicationStepSize:e}"),
         |inst| {
             let before = inst.slave.solver_stats();
             let events = inst

@@ -8,6 +8,7 @@
 
 mod exports;
 mod instance;
+pub mod local;
 pub mod types;
 
 pub use exports::*;

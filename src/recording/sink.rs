@@ -74,7 +74,7 @@ impl RerunSink {
                 .send_properties(true);
         }
         if prefix.is_empty() {
-            builder = builder.with_blueprint(super::layout::blueprint(&root, series));
+            builder = builder.with_default_blueprint(super::layout::blueprint(&root, series));
         }
         let (stream, grpc) = match target {
             Target::File(path) => {

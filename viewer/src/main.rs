@@ -1,3 +1,73 @@
-fn main() {
-    println!("viewer: scenarios land with the Rerun logging issue; see README");
+//! hydroservo viewer — the visual debugger.
+//!
+//! `cargo run --release -p viewer -- <scenario> [--out DIR] [--no-open]`
+//! drives the built FMUs (target/fmu/*.fmu) through the FMI ABI with the
+//! `fmi` importer crate, writes `<scenario>.rrd` and opens it in the `rerun`
+//! viewer when one is available (and a display is), otherwise prints the
+//! command. `list` shows the scenarios.
+
+mod host;
+mod measure;
+mod out;
+mod scenarios;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let Some(name) = args.first().cloned() else {
+        eprintln!(
+            "usage: viewer <scenario> [--out DIR] [--no-open]; `viewer list` shows the scenarios"
+        );
+        return ExitCode::FAILURE;
+    };
+    if name == "list" {
+        for (n, d) in scenarios::NAMES {
+            println!("{n:18} {d}");
+        }
+        return ExitCode::SUCCESS;
+    }
+    let dir = args
+        .iter()
+        .position(|a| a == "--out")
+        .and_then(|i| args.get(i + 1))
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("."));
+    let no_open = args.iter().any(|a| a == "--no-open");
+    if let Err(e) = std::fs::create_dir_all(&dir) {
+        eprintln!("viewer: cannot create {}: {e}", dir.display());
+        return ExitCode::FAILURE;
+    }
+    let mut out = out::Output::new(&name, &dir);
+    let summary = match scenarios::run(&name, &mut out) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("viewer: {name}: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let files = match out.finish() {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("viewer: writing {}: {e}", out.final_path().display());
+            return ExitCode::FAILURE;
+        }
+    };
+    println!("{name}: {summary}");
+    let list: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+    println!("wrote {}", list.join(" "));
+    let display =
+        std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some();
+    match out::rerun_cli() {
+        Some(cli) if display && !no_open => {
+            let _ = std::process::Command::new(cli).args(&list).spawn();
+        }
+        Some(cli) => println!("open it with: {} {}", cli.display(), list.join(" ")),
+        None => println!(
+            "open it with: rerun {} (pip install rerun-sdk==0.36.3)",
+            list.join(" ")
+        ),
+    }
+    ExitCode::SUCCESS
 }

@@ -1,0 +1,135 @@
+//! Loading the built FMUs through the FMI ABI with the `fmi` importer crate
+//! (rust-fmi) — the viewer never links the model crate.
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation as _, Common, InstanceCS};
+use fmi::traits::{FmiImport as _, FmiInstance};
+use std::collections::HashMap;
+use std::ffi::CString;
+use std::path::{Path, PathBuf};
+
+/// One imported FMU (keeps its extracted directory alive).
+pub struct Fmu {
+    import: Fmi2Import,
+    vrs: HashMap<String, u32>,
+    pub model: String,
+}
+
+/// A value to set before initialisation.
+pub enum Param {
+    Real(f64),
+    Bool(bool),
+    Str(String),
+}
+
+/// Where `cargo run --release -p fmu` puts the FMUs.
+pub fn fmu_dir() -> PathBuf {
+    std::env::var("HYDROSERVO_FMU_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| {
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("..")
+                .join("target")
+                .join("fmu")
+        })
+}
+
+fn e(x: impl std::fmt::Debug) -> String {
+    format!("{x:?}")
+}
+
+impl Fmu {
+    pub fn load(model: &str) -> Result<Fmu, String> {
+        let path = fmu_dir().join(format!("{model}.fmu"));
+        if !path.exists() {
+            return Err(format!(
+                "{} not found: run `cargo run --release -p fmu` first",
+                path.display()
+            ));
+        }
+        let import: Fmi2Import = fmi::import::from_path(&path).map_err(e)?;
+        let vrs = import
+            .model_description()
+            .get_model_variables()
+            .map(|v| (v.name.clone(), v.value_reference))
+            .collect();
+        Ok(Fmu {
+            import,
+            vrs,
+            model: model.to_string(),
+        })
+    }
+
+    pub fn vr(&self, name: &str) -> Result<u32, String> {
+        self.vrs
+            .get(name)
+            .copied()
+            .ok_or_else(|| format!("{}: no variable {name}", self.model))
+    }
+
+    /// Instantiate, set the parameters/start values, initialise at t = 0.
+    pub fn start(
+        &self,
+        name: &str,
+        params: &[(&str, Param)],
+        stop: f64,
+    ) -> Result<Instance<'_>, String> {
+        let mut inst = self.import.instantiate_cs(name, false, false).map_err(e)?;
+        FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, Some(stop)).map_err(e)?;
+        for (k, v) in params {
+            let vr = self.vr(k)?;
+            match v {
+                Param::Real(x) => {
+                    inst.set_real(&[vr], &[*x]).map_err(e)?;
+                }
+                Param::Bool(b) => {
+                    inst.set_boolean(&[vr], &[i32::from(*b)]).map_err(e)?;
+                }
+                Param::Str(s) => {
+                    let c = CString::new(s.as_str()).map_err(e)?;
+                    inst.set_string(&[vr], &[c]).map_err(e)?;
+                }
+            }
+        }
+        FmiInstance::exit_initialization_mode(&mut inst).map_err(e)?;
+        Ok(Instance {
+            fmu: self,
+            inst,
+            t: 0.0,
+        })
+    }
+}
+
+/// A running co-simulation instance.
+pub struct Instance<'a> {
+    fmu: &'a Fmu,
+    inst: InstanceCS,
+    pub t: f64,
+}
+
+impl Instance<'_> {
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let vr = self.fmu.vr(name)?;
+        self.inst.set_real(&[vr], &[value]).map_err(e)?;
+        Ok(())
+    }
+
+    pub fn get(&mut self, name: &str) -> Result<f64, String> {
+        let vr = self.fmu.vr(name)?;
+        let mut v = [0.0];
+        self.inst.get_real(&[vr], &mut v).map_err(e)?;
+        Ok(v[0])
+    }
+
+    pub fn step(&mut self, h: f64) -> Result<(), String> {
+        self.inst.do_step(self.t, h, true).map_err(e)?;
+        self.t += h;
+        Ok(())
+    }
+
+    /// Terminate (the FMU flushes and closes its recording) and free.
+    pub fn finish(mut self) -> Result<(), String> {
+        FmiInstance::terminate(&mut self.inst).map_err(e)?;
+        Ok(())
+    }
+}

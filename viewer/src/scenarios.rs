@@ -1,0 +1,564 @@
+//! The named scenarios. Each drives the FMUs through the FMI ABI; the FMU
+//! instances record themselves (signals, FMI calls, solver, events,
+//! schematic); the viewer adds theory curves, measured points and layouts.
+
+use crate::host::{Fmu, Param};
+use crate::measure::{sine_response, C};
+use crate::out::{Chart, Output};
+use rerun::blueprint::{
+    Blueprint, Grid, Spatial2DView, TextLogView, TimePanel, TimeSeriesView, Vertical,
+};
+use std::f64::consts::PI;
+
+const KGF: f64 = 9.80665;
+const KGF_CM2: f64 = 98_066.5;
+const BLUE: [u8; 4] = [70, 130, 230, 255];
+const ORANGE: [u8; 4] = [240, 150, 40, 255];
+const GREEN: [u8; 4] = [60, 190, 90, 255];
+const RED: [u8; 4] = [220, 70, 70, 255];
+const PALETTE: [[u8; 4]; 6] = [
+    BLUE,
+    ORANGE,
+    GREEN,
+    RED,
+    [170, 100, 220, 255],
+    [200, 200, 80, 255],
+];
+
+pub const NAMES: &[(&str, &str)] = &[
+    ("valve-step", "ServoValve: 0 → 10 mA current step at 70 kgf/cm², no load"),
+    ("valve-sweep", "ServoValve: Bode of spool/current, measured vs eqs. (24)(41) and (43)"),
+    ("valve-static", "ServoValve: static characteristic at 30/50/70 kgf/cm², with and without dither"),
+    ("valve-compare", "ServoValve: incompressible (the paper) vs compressible, same step, plotted over each other"),
+    ("guide-load-step", "HydrostaticGuide: +10 % load step, closed loop"),
+    ("guide-waviness", "HydrostaticGuide: 10 µm, 0.5 Hz guide waviness, closed vs open loop"),
+    ("guide-bode", "HydrostaticGuide: open-loop Bode G1 = y/x, G2 = h/y, measured vs the paper's theory"),
+];
+
+fn recorded(out: &mut Output, instance: &str, root: &str) -> Vec<(&'static str, Param)> {
+    vec![
+        ("rerun_recording", Param::Str(out.part(instance))),
+        ("rerun_recording_id", Param::Str(out.recording_id.clone())),
+        ("rerun_entity_root", Param::Str(root.to_string())),
+    ]
+}
+
+pub fn run(name: &str, out: &mut Output) -> Result<String, String> {
+    match name {
+        "valve-step" => valve_step(out),
+        "valve-sweep" => valve_sweep(out),
+        "valve-static" => valve_static(out),
+        "valve-compare" => valve_compare(out),
+        "guide-load-step" => guide_load_step(out),
+        "guide-waviness" => guide_waviness(out),
+        "guide-bode" => guide_bode(out),
+        _ => Err(format!("unknown scenario '{name}'")),
+    }
+}
+
+fn valve_step(out: &mut Output) -> Result<String, String> {
+    let fmu = Fmu::load("ServoValve")?;
+    let mut inst = fmu.start("valve", &recorded(out, "valve", ""), 0.3)?;
+    let h = 1e-4;
+    for k in 0..3000 {
+        if k == 500 {
+            inst.set("i_diff", 10e-3)?;
+        }
+        inst.step(h)?;
+    }
+    let q = inst.get("Q_A")?;
+    let y = inst.get("y_spool")?;
+    inst.finish()?;
+    Ok(format!(
+        "step settled at y = {:.1} um, Q_A = {:.3} L/min",
+        y * 1e6,
+        q * 6e4
+    ))
+}
+
+fn valve_compare(out: &mut Output) -> Result<String, String> {
+    let fmu = Fmu::load("ServoValve")?;
+    let mut summary = Vec::new();
+    for (root, comp) in [("/incompressible", false), ("/compressible", true)] {
+        let mut p = recorded(out, &root[1..], root);
+        p.push(("compressible", Param::Bool(comp)));
+        let mut inst = fmu.start(&root[1..], &p, 0.1)?;
+        for k in 0..1000 {
+            if k == 200 {
+                inst.set("i_diff", 10e-3)?;
+            }
+            inst.step(1e-4)?;
+        }
+        summary.push(format!(
+            "{}: y = {:.2} um",
+            &root[1..],
+            inst.get("y_spool")? * 1e6
+        ));
+        inst.finish()?;
+    }
+    let overlay = |name: &str, sub: &str| {
+        TimeSeriesView::new(name.to_string())
+            .with_contents([
+                format!("/incompressible/valve/{sub}"),
+                format!("/compressible/valve/{sub}"),
+            ])
+            .into()
+    };
+    let bp = Blueprint::new(Vertical::new([
+        Grid::new([
+            overlay("spool y [um]", "spool/y"),
+            overlay("flapper x [um]", "flapper/x"),
+            overlay("nozzle p_left [kgf/cm2]", "nozzle/p_left"),
+            overlay("port flow Q_A [L/min]", "ports/Q_A"),
+        ])
+        .with_grid_columns(2)
+        .into(),
+        Grid::new([
+            Spatial2DView::new("incompressible")
+                .with_origin("/incompressible/valve/schematic")
+                .into(),
+            Spatial2DView::new("compressible")
+                .with_origin("/compressible/valve/schematic")
+                .into(),
+            TextLogView::new("FMI calls")
+                .with_contents(["/incompressible/fmi/**", "/compressible/fmi/**"])
+                .into(),
+        ])
+        .with_grid_columns(3)
+        .into(),
+    ]))
+    .with_time_panel(TimePanel::new().with_timeline("sim_time"));
+    let rec = out.viewer_stream("ServoValve", Some(bp))?;
+    rec.flush_blocking().map_err(|e| e.to_string())?;
+    Ok(summary.join(", "))
+}
+
+fn valve_static(out: &mut Output) -> Result<String, String> {
+    let fmu = Fmu::load("ServoValve")?;
+    let mut curves = Vec::new();
+    for (k, (ps, dither)) in [
+        (30.0, 0.0),
+        (50.0, 0.0),
+        (70.0, 0.0),
+        (30.0, 3e-3),
+        (50.0, 3e-3),
+        (70.0, 3e-3),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let tag = format!(
+            "ps{}{}",
+            ps as i32,
+            if dither > 0.0 { "_dither" } else { "" }
+        );
+        let root = format!("/{tag}");
+        let mut p = recorded(out, &tag, &root);
+        p.push(("p_S", Param::Real(ps * KGF_CM2)));
+        p.push(("p_A", Param::Real(ps / 2.0 * KGF_CM2)));
+        p.push(("p_B", Param::Real(ps / 2.0 * KGF_CM2)));
+        p.push(("dither_amplitude", Param::Real(dither)));
+        let mut inst = fmu.start(&tag, &p, 2.0)?;
+        // slow triangle 0 → +20 → −20 → 0 mA in 2 s
+        let h = 5e-4;
+        let mut pts = Vec::new();
+        let mut q_avg = (0.0, 0);
+        for n in 0..4000 {
+            let t = n as f64 * h;
+            let tri = if t < 0.5 {
+                t / 0.5
+            } else if t < 1.5 {
+                1.0 - (t - 0.5) / 0.5
+            } else {
+                -1.0 + (t - 1.5) / 0.5
+            };
+            inst.set("i_diff", 20e-3 * tri)?;
+            inst.step(h)?;
+            q_avg.0 += inst.get("Q_A")?;
+            q_avg.1 += 1;
+            if q_avg.1 == 20 {
+                pts.push((20.0 * tri, q_avg.0 / 20.0 * 6e4));
+                q_avg = (0.0, 0);
+            }
+        }
+        inst.finish()?;
+        curves.push((tag, pts, PALETTE[k % PALETTE.len()]));
+    }
+    let bp = Blueprint::new(Vertical::new([
+        Spatial2DView::new("Q_A [L/min] vs i_diff [mA] (Fig. 10)")
+            .with_origin("/characteristic")
+            .into(),
+        TimeSeriesView::new("Q_A [L/min] over time")
+            .with_contents(["/+/valve/ports/Q_A"])
+            .into(),
+    ]))
+    .with_time_panel(TimePanel::new().with_timeline("sim_time"));
+    let rec = out.viewer_stream("ServoValve", Some(bp))?;
+    let chart = Chart {
+        rec: &rec,
+        root: "/characteristic".into(),
+        x: (0.0, 4.0, false),
+        y: (0.0, 8.0),
+    };
+    let xt: Vec<(f64, String)> = (-4..=4)
+        .map(|k| (5.0 * k as f64, format!("{} mA", 5 * k)))
+        .collect();
+    let yt: Vec<(f64, String)> = (-2..=2)
+        .map(|k| (5.0 * k as f64, format!("{} L/min", 5 * k)))
+        .collect();
+    let xt: Vec<(f64, &str)> = xt.iter().map(|(v, s)| (*v, s.as_str())).collect();
+    let yt: Vec<(f64, &str)> = yt.iter().map(|(v, s)| (*v, s.as_str())).collect();
+    chart.axes(&xt, &yt, "differential current i1 - i2", "no-load flow")?;
+    for (tag, pts, color) in &curves {
+        chart.line(tag, pts, *color)?;
+    }
+    rec.flush_blocking().map_err(|e| e.to_string())?;
+    Ok(format!("{} characteristics", curves.len()))
+}
+
+/// Theory of the valve: (43) (flapper statics) and (24)·(41) (with the flapper).
+fn valve_theory(fmu: &Fmu) -> Result<impl Fn(f64) -> (C, C), String> {
+    let mut i = fmu.start("theory", &[], 1.0)?;
+    let (fnh, z, k, c, m) = (
+        i.get("lin_flapper_fn")?,
+        i.get("lin_flapper_zeta")?,
+        i.get("lin_spool_k")?,
+        i.get("lin_spool_c")?,
+        i.get("spool_mass_m")?,
+    );
+    i.finish()?;
+    Ok(move |f: f64| {
+        let w = 2.0 * PI * f;
+        let g43 = C::new(k, 0.0).div(C::new(k - m * w * w, c * w));
+        let wn = 2.0 * PI * fnh;
+        let g24 = C::new(wn * wn, 0.0).div(C::new(wn * wn - w * w, 2.0 * z * wn * w));
+        (g43, g43.mul(g24))
+    })
+}
+
+fn valve_sweep(out: &mut Output) -> Result<String, String> {
+    let fmu = Fmu::load("ServoValve")?;
+    // one recorded run for the time view: a 100 Hz, 10 mA sine
+    let mut inst = fmu.start("valve", &recorded(out, "valve", ""), 0.1)?;
+    for k in 0..1000 {
+        let t = (k as f64 + 0.5) * 1e-4;
+        inst.set("i_diff", 10e-3 * (2.0 * PI * 100.0 * t).sin())?;
+        inst.step(1e-4)?;
+    }
+    inst.finish()?;
+    let theory = valve_theory(&fmu)?;
+    let freqs = [
+        5.0, 10.0, 20.0, 40.0, 60.0, 80.0, 100.0, 130.0, 170.0, 250.0, 400.0, 600.0,
+    ];
+    let params = [("lock_friction", Param::Real(0.0))];
+    let base = sine_response(&fmu, &params, "i_diff", 0.0, 4e-3, 2.0, &["y_spool"])?[0];
+    let mut pts = Vec::new();
+    for f in freqs {
+        let g = sine_response(&fmu, &params, "i_diff", 0.0, 4e-3, f, &["y_spool"])?[0].div(base);
+        pts.push((f, g));
+    }
+    let bp = Blueprint::new(Vertical::new([
+        Spatial2DView::new("Bode y/i: gain [dB]")
+            .with_origin("/bode/gain")
+            .into(),
+        Spatial2DView::new("Bode y/i: phase [deg]")
+            .with_origin("/bode/phase")
+            .into(),
+    ]));
+    let rec = out.viewer_stream("ServoValve", Some(bp))?;
+    bode_charts(
+        &rec,
+        &pts,
+        &|f| theory(f).1,
+        Some(&|f| theory(f).0),
+        (1.0, 1000.0),
+        (-30.0, 10.0),
+        (-270.0, 0.0),
+    )?;
+    rec.flush_blocking().map_err(|e| e.to_string())?;
+    let f3 = pts.iter().find(|(_, g)| g.abs() < 0.7071).map(|(f, _)| *f);
+    Ok(format!(
+        "measured −3 dB between sweep points below {:?} Hz (friction off)",
+        f3
+    ))
+}
+
+/// Log measured points and theory curves as gain and phase charts.
+#[allow(clippy::too_many_arguments)]
+fn bode_charts(
+    rec: &rerun::RecordingStream,
+    pts: &[(f64, C)],
+    full: &dyn Fn(f64) -> C,
+    simple: Option<&dyn Fn(f64) -> C>,
+    fr: (f64, f64),
+    gain: (f64, f64),
+    phase: (f64, f64),
+) -> Result<(), String> {
+    let decades: Vec<f64> = (fr.0.log10().round() as i32..=fr.1.log10().round() as i32)
+        .map(|e| 10f64.powi(e))
+        .collect();
+    let xl: Vec<String> = decades.iter().map(|d| format!("{d} Hz")).collect();
+    let xt: Vec<(f64, &str)> = decades
+        .iter()
+        .zip(&xl)
+        .map(|(d, s)| (*d, s.as_str()))
+        .collect();
+    let curve = |g: &dyn Fn(f64) -> C, ph: bool| -> Vec<(f64, f64)> {
+        let mut v = Vec::new();
+        let mut prev = 0.0f64;
+        for k in 0..=200 {
+            let f = fr.0 * (fr.1 / fr.0).powf(k as f64 / 200.0);
+            let z = g(f);
+            let mut a = z.arg_deg();
+            while a - prev > 180.0 {
+                a -= 360.0;
+            }
+            prev = a;
+            v.push((f, if ph { a } else { z.db() }));
+        }
+        v
+    };
+    for (root, ph, (lo, hi), step) in [
+        ("/bode/gain", false, gain, 10.0),
+        ("/bode/phase", true, phase, 45.0),
+    ] {
+        let chart = Chart {
+            rec,
+            root: root.into(),
+            x: (fr.0.log10(), 60.0, true),
+            y: (lo, if ph { 0.5 } else { 3.0 }),
+        };
+        let n = ((hi - lo) / step).round() as i32;
+        let yl: Vec<(f64, String)> = (0..=n)
+            .map(|k| {
+                (
+                    lo + step * k as f64,
+                    format!("{}{}", lo + step * k as f64, if ph { "°" } else { " dB" }),
+                )
+            })
+            .collect();
+        let yt: Vec<(f64, &str)> = yl.iter().map(|(v, s)| (*v, s.as_str())).collect();
+        chart.axes(&xt, &yt, "frequency", if ph { "phase" } else { "gain" })?;
+        chart.line("theory (full)", &curve(full, ph), BLUE)?;
+        if let Some(s) = simple {
+            chart.line("theory (simplified)", &curve(s, ph), ORANGE)?;
+        }
+        let mut prev = 0.0f64;
+        let meas: Vec<(f64, f64)> = pts
+            .iter()
+            .map(|(f, g)| {
+                let mut a = g.arg_deg();
+                while a - prev > 180.0 {
+                    a -= 360.0;
+                }
+                prev = a;
+                (*f, if ph { a } else { g.db() })
+            })
+            .collect();
+        chart.points("FMU measured", &meas, RED)?;
+    }
+    Ok(())
+}
+
+fn guide_load_step(out: &mut Output) -> Result<String, String> {
+    let fmu = Fmu::load("HydrostaticGuide")?;
+    let mut inst = fmu.start("guide", &recorded(out, "guide", ""), 2.0)?;
+    let h0 = inst.get("H_film")?;
+    for k in 0..2000 {
+        if k == 200 {
+            inst.set("F_ext", 4.31 * KGF)?;
+        }
+        inst.step(1e-3)?;
+    }
+    let dh = inst.get("H_film")? - h0;
+    inst.finish()?;
+    Ok(format!(
+        "+10 % load: film changed by {:.3} um (closed loop)",
+        dh * 1e6
+    ))
+}
+
+fn guide_waviness(out: &mut Output) -> Result<String, String> {
+    let fmu = Fmu::load("HydrostaticGuide")?;
+    let mut summary = Vec::new();
+    for (root, closed) in [("/closed_loop", true), ("/open_loop", false)] {
+        let mut p = recorded(out, &root[1..], root);
+        p.push(("closed_loop", Param::Bool(closed)));
+        let mut inst = fmu.start(&root[1..], &p, 4.0)?;
+        let mut worst: f64 = 0.0;
+        for k in 0..4000 {
+            let t = k as f64 * 1e-3;
+            inst.set("w_guide", 10e-6 * (2.0 * PI * 0.5 * t).sin())?;
+            inst.step(1e-3)?;
+            if t > 2.0 {
+                worst = worst.max(inst.get("straightness_error")?.abs());
+            }
+        }
+        summary.push(format!(
+            "{}: straightness error {:.2} um",
+            &root[1..],
+            worst * 1e6
+        ));
+        inst.finish()?;
+    }
+    let overlay = |name: &str, sub: &str| {
+        TimeSeriesView::new(name.to_string())
+            .with_contents([
+                format!("/closed_loop/guide/{sub}"),
+                format!("/open_loop/guide/{sub}"),
+            ])
+            .into()
+    };
+    let bp = Blueprint::new(Vertical::new([
+        Grid::new([
+            overlay("table h [um]", "table/h"),
+            overlay("straightness error [um]", "table/straightness_error"),
+            overlay("film H [um]", "film/H"),
+            overlay("guide waviness w [um]", "guide/w"),
+        ])
+        .with_grid_columns(2)
+        .into(),
+        Grid::new([
+            Spatial2DView::new("closed loop")
+                .with_origin("/closed_loop/guide/schematic")
+                .into(),
+            Spatial2DView::new("open loop")
+                .with_origin("/open_loop/guide/schematic")
+                .into(),
+        ])
+        .into(),
+    ]))
+    .with_time_panel(TimePanel::new().with_timeline("sim_time"));
+    let rec = out.viewer_stream("HydrostaticGuide", Some(bp))?;
+    rec.flush_blocking().map_err(|e| e.to_string())?;
+    Ok(summary.join(", "))
+}
+
+fn guide_bode(out: &mut Output) -> Result<String, String> {
+    let fmu = Fmu::load("HydrostaticGuide")?;
+    let open = [("closed_loop", Param::Bool(false))];
+    // a recorded 2 Hz cam run for the time view
+    let mut p = recorded(out, "guide", "");
+    p.push(("closed_loop", Param::Bool(false)));
+    let mut inst = fmu.start("guide", &p, 2.0)?;
+    for k in 0..2000 {
+        let t = (k as f64 + 0.5) * 1e-3;
+        inst.set("x_cam", 1e-6 * (2.0 * PI * 2.0 * t).sin())?;
+        inst.step(1e-3)?;
+    }
+    inst.finish()?;
+    let mut th = fmu.start("theory", &open, 1.0)?;
+    let (k1, t1, a, b, c) = (
+        th.get("lin_K1")?,
+        th.get("lin_T1")?,
+        th.get("lin_A")?,
+        th.get("lin_B")?,
+        th.get("lin_C")?,
+    );
+    th.finish()?;
+    let g1 = move |f: f64| C::new(k1, 0.0).div(C::new(1.0, 2.0 * PI * f * t1));
+    let g2 = move |f: f64| {
+        let w = 2.0 * PI * f;
+        C::new(1.0, 0.0).div(C::new(c - a * w * w, b * w))
+    };
+    let mut p1 = Vec::new();
+    let mut p2 = Vec::new();
+    for f in [0.1, 0.3, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0] {
+        let r = sine_response(
+            &fmu,
+            &open,
+            "x_cam",
+            0.0,
+            0.3e-6,
+            f,
+            &["y_spool", "h_table"],
+        )?;
+        p1.push((f, r[0]));
+        p2.push((f, r[1].div(r[0])));
+    }
+    let bp = Blueprint::new(
+        Grid::new([
+            Spatial2DView::new("G1 = y/x gain [dB]")
+                .with_origin("/G1/bode/gain")
+                .into(),
+            Spatial2DView::new("G2 = h/y gain [dB]")
+                .with_origin("/G2/bode/gain")
+                .into(),
+            Spatial2DView::new("G1 phase [deg]")
+                .with_origin("/G1/bode/phase")
+                .into(),
+            Spatial2DView::new("G2 phase [deg]")
+                .with_origin("/G2/bode/phase")
+                .into(),
+        ])
+        .with_grid_columns(2),
+    );
+    let rec = out.viewer_stream("HydrostaticGuide", Some(bp))?;
+    for (root, pts, g, gain) in [
+        ("/G1", &p1, &g1 as &dyn Fn(f64) -> C, (0.0, 40.0)),
+        ("/G2", &p2, &g2, (-140.0, -100.0)),
+    ] {
+        let prefixed = PrefixedRec {
+            rec: &rec,
+            prefix: root,
+        };
+        prefixed.bode(pts, g, gain)?;
+    }
+    rec.flush_blocking().map_err(|e| e.to_string())?;
+    let worst = p1
+        .iter()
+        .map(|(f, m)| (m.db() - g1(*f).db()).abs())
+        .chain(p2.iter().map(|(f, m)| (m.db() - g2(*f).db()).abs()))
+        .fold(0.0, f64::max);
+    Ok(format!("largest gain error against G1/G2: {worst:.2} dB"))
+}
+
+struct PrefixedRec<'a> {
+    rec: &'a rerun::RecordingStream,
+    prefix: &'a str,
+}
+
+impl PrefixedRec<'_> {
+    fn bode(&self, pts: &[(f64, C)], g: &dyn Fn(f64) -> C, gain: (f64, f64)) -> Result<(), String> {
+        // bode_charts logs under /bode; wrap with a child stream path by logging to prefix via a scoped chart
+        let decades = [0.1, 1.0, 10.0, 100.0];
+        let xl = ["0.1 Hz", "1 Hz", "10 Hz", "100 Hz"];
+        let xt: Vec<(f64, &str)> = decades.iter().copied().zip(xl).collect();
+        for (sub, ph, (lo, hi), step) in [
+            ("gain", false, gain, 10.0),
+            ("phase", true, (-180.0, 0.0), 45.0),
+        ] {
+            let chart = Chart {
+                rec: self.rec,
+                root: format!("{}/bode/{sub}", self.prefix),
+                x: (-1.0, 60.0, true),
+                y: (lo, if ph { 0.5 } else { 3.0 }),
+            };
+            let n = ((hi - lo) / step).round() as i32;
+            let yl: Vec<(f64, String)> = (0..=n)
+                .map(|k| {
+                    (
+                        lo + step * k as f64,
+                        format!("{}{}", lo + step * k as f64, if ph { "°" } else { " dB" }),
+                    )
+                })
+                .collect();
+            let yt: Vec<(f64, &str)> = yl.iter().map(|(v, s)| (*v, s.as_str())).collect();
+            chart.axes(&xt, &yt, "frequency", sub)?;
+            let curve: Vec<(f64, f64)> = (0..=200)
+                .map(|k| {
+                    let f = 0.1 * 1000f64.powf(k as f64 / 200.0);
+                    let z = g(f);
+                    (f, if ph { z.arg_deg() } else { z.db() })
+                })
+                .collect();
+            chart.line("theory (paper, self-consistent)", &curve, BLUE)?;
+            let meas: Vec<(f64, f64)> = pts
+                .iter()
+                .map(|(f, z)| (*f, if ph { z.arg_deg() } else { z.db() }))
+                .collect();
+            chart.points("FMU measured", &meas, RED)?;
+        }
+        Ok(())
+    }
+}
