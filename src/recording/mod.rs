@@ -10,8 +10,6 @@
 //! a clear message and the simulation runs unchanged.
 
 pub mod buffer;
-#[cfg(feature = "rerun")]
-pub mod layout;
 pub mod schematic;
 #[cfg(feature = "rerun")]
 mod sink;

@@ -73,9 +73,11 @@ impl RerunSink {
                 .recording_id(placement.recording_id.clone())
                 .send_properties(true);
         }
-        if prefix.is_empty() {
-            builder = builder.with_default_blueprint(super::layout::blueprint(&root, series));
-        }
+        // No blueprint from inside the FMU: in rerun 0.36.3 building one leaks a
+        // memory recording stream and its two threads per call (a reference
+        // cycle in its memory sink), which a long-lived host would accumulate.
+        // The layouts ship as viewer/layouts/<Model>.rbl and with the viewer's
+        // scenarios instead.
         let (stream, grpc) = match target {
             Target::File(path) => {
                 if let Some(dir) = std::path::Path::new(path)

@@ -11,6 +11,8 @@ pub struct Output {
     pub dir: PathBuf,
     pub recording_id: String,
     pub parts: Vec<PathBuf>,
+    /// Layout files merged in (never deleted).
+    pub layouts: Vec<PathBuf>,
 }
 
 impl Output {
@@ -20,6 +22,7 @@ impl Output {
             dir: dir.to_path_buf(),
             recording_id: format!("hydroservo-{name}"),
             parts: Vec::new(),
+            layouts: Vec::new(),
         }
     }
 
@@ -50,6 +53,15 @@ impl Output {
         Ok(rec)
     }
 
+    /// Add the model's ready layout (viewer/layouts/<Model>.rbl, made by
+    /// make_blueprints.py with axis ranges) to the merged recording.
+    pub fn layout(&mut self, model: &str) {
+        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("layouts").join(format!("{model}.rbl"));
+        if p.exists() {
+            self.layouts.push(p);
+        }
+    }
+
     pub fn final_path(&self) -> PathBuf {
         self.dir.join(format!("{}.rrd", self.name))
     }
@@ -58,7 +70,7 @@ impl Output {
     /// the parts (they share one recording id, so opening them together shows one recording).
     pub fn finish(&self) -> Result<Vec<PathBuf>, String> {
         let out = self.final_path();
-        if self.parts.len() == 1 {
+        if self.parts.len() == 1 && self.layouts.is_empty() {
             std::fs::rename(&self.parts[0], &out).map_err(|e| e.to_string())?;
             return Ok(vec![out]);
         }
@@ -68,6 +80,7 @@ impl Output {
             let status = Command::new(cli)
                 .args(["rrd", "merge"])
                 .args(&self.parts)
+                .args(&self.layouts)
                 .stdout(file)
                 .stderr(std::process::Stdio::null())
                 .status()

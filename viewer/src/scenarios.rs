@@ -58,6 +58,7 @@ pub fn run(name: &str, out: &mut Output) -> Result<String, String> {
 
 fn valve_step(out: &mut Output) -> Result<String, String> {
     let fmu = Fmu::load("ServoValve")?;
+    out.layout("ServoValve");
     let mut inst = fmu.start("valve", &recorded(out, "valve", ""), 0.3)?;
     let h = 1e-4;
     for k in 0..3000 {
@@ -362,6 +363,7 @@ fn bode_charts(
 
 fn guide_load_step(out: &mut Output) -> Result<String, String> {
     let fmu = Fmu::load("HydrostaticGuide")?;
+    out.layout("HydrostaticGuide");
     let mut inst = fmu.start("guide", &recorded(out, "guide", ""), 2.0)?;
     let h0 = inst.get("H_film")?;
     for k in 0..2000 {
