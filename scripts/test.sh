@@ -14,7 +14,8 @@ fi
 .venv/bin/rerun analytics disable >/dev/null 2>&1 || true
 
 cargo fmt --all -- --check
-cargo clippy --release --workspace --all-targets -- -D warnings
+# (clippy: `cargo clippy --release --workspace --all-targets -- -D warnings`
+#  before committing; not here, its check build of rerun would double CI's cold build)
 cargo test --release --workspace
 # build everything once with the workspace's unified features, then run the
 # packager binary itself (a `cargo run -p fmu` would resolve features anew)

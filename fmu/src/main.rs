@@ -5,7 +5,9 @@
 //! `cargo run --release -p fmu` — package every model and run the demo.
 //! `cargo run --release -p fmu -- --write-xml` — also refresh modelDescription/*.xml.
 //! `cargo run --release -p fmu -- --no-demo` — package only.
+//! `cargo run --release -p fmu -- --bench-logging` — recording on/off cost.
 
+mod bench;
 mod demo;
 mod docs;
 mod package;
@@ -25,6 +27,10 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let write_xml = args.iter().any(|a| a == "--write-xml");
     let run_demo = !args.iter().any(|a| a == "--no-demo");
+    if args.iter().any(|a| a == "--bench-logging") {
+        bench::logging_ratio();
+        return ExitCode::SUCCESS;
+    }
     if args.iter().any(|a| a == "--coefficients") {
         for m in hydroservo::registry::models() {
             println!("{}", (m.doc_generated)());

@@ -33,7 +33,8 @@ fn call(
         // the host's calls go to the recording too (getters are noise; setters describe themselves)
         let record = inst.recorder.is_some()
             && !(fname.starts_with("fmi2Get") && fname != "fmi2GetFMUstate")
-            && fname != "fmi2SetReal";
+            && fname != "fmi2SetReal"
+            && fname != "fmi2DoStep";
         let text = (log_calls || record).then(|| format!("{fname}({})", args()));
         if let (true, Some(t)) = (log_calls, &text) {
             inst.log(FMI2_OK, "logCalls", t);
@@ -765,6 +766,7 @@ pub unsafe extern "C" fn fmi2DoStep(
             if inst.recorder.is_some() {
                 let t = inst.slave.time();
                 if let Some(r) = inst.recorder.as_mut() {
+                    r.do_step_call(currentCommunicationPoint, communicationStepSize, "fmi2OK");
                     for e in &events {
                         r.event(t, e.message.clone());
                     }

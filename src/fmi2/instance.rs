@@ -161,14 +161,14 @@ impl Instance {
 
     /// After a successful step: one row of every logged series, solver figures, schematic.
     pub fn record_step(&mut self, before: Option<SolverStats>) {
-        let Some(r) = self.recorder.as_mut() else {
+        let Instance {
+            recorder, slave, ..
+        } = self;
+        let Some(r) = recorder.as_mut() else { return };
+        let Ok(values) = slave.get_real(r.wanted()) else {
             return;
         };
-        let wanted = r.wanted();
-        let Ok(values) = self.slave.get_real(&wanted) else {
-            return;
-        };
-        let after = self.slave.solver_stats().unwrap_or_default();
+        let after = slave.solver_stats().unwrap_or_default();
         let b = before.unwrap_or_default();
         let solver = StepSolver {
             last_h: after.last_h,
@@ -176,26 +176,18 @@ impl Instance {
             rejected: after.rejected.saturating_sub(b.rejected),
             rhs_evals: after.rhs_evals.saturating_sub(b.rhs_evals),
         };
-        let t = self.slave.time();
-        let vars = self.slave.variables();
-        let reals: Vec<u32> = vars
-            .iter()
-            .filter(|v| v.var_type() == VarType::Real)
-            .map(|v| v.vr)
-            .collect();
-        let all_values = if r.scene_due(t) {
-            self.slave.get_real(&reals).unwrap_or_default()
+        let t = slave.time();
+        let scene = if r.scene_due(t) {
+            let all = slave.get_real(r.reals()).unwrap_or_default();
+            r.draw(&|name: &str| {
+                r.position(name)
+                    .and_then(|i| all.get(i).copied())
+                    .unwrap_or(0.0)
+            })
         } else {
-            Vec::new()
+            None
         };
-        let lookup = |name: &str| {
-            vars.iter()
-                .find(|v| v.name == name)
-                .and_then(|v| reals.iter().position(|vr| *vr == v.vr))
-                .and_then(|i| all_values.get(i).copied())
-                .unwrap_or(0.0)
-        };
-        r.step(t, &values, solver, &lookup);
+        r.step(t, &values, solver, scene);
     }
 
     pub fn events(&self, events: &[Event]) {

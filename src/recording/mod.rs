@@ -22,9 +22,9 @@ use schematic::Scene;
 pub use target::Target;
 
 /// Rows kept before a batch is sent.
-pub const BATCH_ROWS: usize = 512;
+pub const BATCH_ROWS: usize = 4096;
 /// Smallest simulated time between two schematic frames [s].
-pub const SCENE_INTERVAL: f64 = 2e-3;
+pub const SCENE_INTERVAL: f64 = 10e-3;
 
 /// Solver figures of one communication step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -55,8 +55,13 @@ pub struct Recorder {
     rows: Columns,
     solver: Columns,
     texts: Vec<TextRow>,
+    steps: Vec<(f64, f64, &'static str)>,
     scenes: Vec<(f64, Scene)>,
     last_scene: f64,
+    wanted: Vec<u32>,
+    reals: Vec<u32>,
+    /// name → position in `reals`, for the schematic's lookups.
+    index: std::collections::HashMap<&'static str, usize>,
     schematic: Option<schematic::Draw>,
 }
 
@@ -127,8 +132,21 @@ impl Recorder {
                 rows: Columns::new(series.len(), BATCH_ROWS),
                 solver: Columns::new(4, BATCH_ROWS),
                 texts: Vec::with_capacity(BATCH_ROWS),
+                steps: Vec::with_capacity(BATCH_ROWS),
                 scenes: Vec::new(),
                 last_scene: f64::NEG_INFINITY,
+                wanted: series.iter().map(|(vr, _, _)| *vr).collect(),
+                reals: vars
+                    .iter()
+                    .filter(|v| v.var_type() == VarType::Real)
+                    .map(|v| v.vr)
+                    .collect(),
+                index: vars
+                    .iter()
+                    .filter(|v| v.var_type() == VarType::Real)
+                    .enumerate()
+                    .map(|(i, v)| (v.name, i))
+                    .collect(),
                 schematic: schematic::for_model(model),
             })
         }
@@ -152,14 +170,34 @@ impl Recorder {
         });
     }
 
+    /// An fmi2DoStep call and its status (formatted off the simulation thread).
+    pub fn do_step_call(&mut self, t: f64, h: f64, status: &'static str) {
+        self.steps.push((t, h, status));
+    }
+
     /// The value references the recorder needs after each step.
-    pub fn wanted(&self) -> Vec<u32> {
-        self.logged.iter().map(|(vr, _)| *vr).collect()
+    pub fn wanted(&self) -> &[u32] {
+        &self.wanted
+    }
+
+    /// Every real variable (for the schematic's lookups).
+    pub fn reals(&self) -> &[u32] {
+        &self.reals
+    }
+
+    /// Position of a real variable in `reals()`.
+    pub fn position(&self, name: &str) -> Option<usize> {
+        self.index.get(name).copied()
+    }
+
+    /// The schematic frame for the current values, if the model has one.
+    pub fn draw(&self, lookup: &dyn Fn(&str) -> f64) -> Option<Scene> {
+        self.schematic.map(|draw| draw(lookup))
     }
 
     /// One communication point: `values[i]` is the SI value of `wanted()[i]`;
-    /// `all` looks any variable up by name (for the schematic).
-    pub fn step(&mut self, t: f64, values: &[f64], solver: StepSolver, all: &dyn Fn(&str) -> f64) {
+    /// `scene` is a schematic frame when one was due.
+    pub fn step(&mut self, t: f64, values: &[f64], solver: StepSolver, scene: Option<Scene>) {
         self.rows
             .push(t, self.logged.iter().zip(values).map(|((_, f), v)| v / f));
         self.solver.push(
@@ -171,11 +209,9 @@ impl Recorder {
                 solver.rhs_evals as f64,
             ],
         );
-        if let Some(draw) = self.schematic {
-            if self.scene_due(t) {
-                self.scenes.push((t, draw(all)));
-                self.last_scene = t;
-            }
+        if let Some(scene) = scene {
+            self.scenes.push((t, scene));
+            self.last_scene = t;
         }
         if self.rows.len() >= BATCH_ROWS || self.texts.len() >= BATCH_ROWS {
             self.send();
@@ -198,11 +234,14 @@ impl Recorder {
     pub fn send(&mut self) {
         #[cfg(feature = "rerun")]
         {
-            let rows = self.rows.drain();
-            let solver = self.solver.drain();
-            let texts = std::mem::take(&mut self.texts);
-            let scenes = std::mem::take(&mut self.scenes);
-            self.sink.send(rows, solver, texts, scenes);
+            let batch = sink::Batch {
+                rows: self.rows.drain(),
+                solver: self.solver.drain(),
+                texts: std::mem::take(&mut self.texts),
+                steps: std::mem::take(&mut self.steps),
+                scenes: std::mem::take(&mut self.scenes),
+            };
+            self.sink.send(batch);
         }
     }
 

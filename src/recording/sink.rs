@@ -9,6 +9,8 @@ use rerun::{
     Arrows2D, Boxes2D, Color, LineStrips2D, Points2D, RecordingStream, RecordingStreamBuilder,
     Scalars, SeriesLines, TextDocument, TextLog, TimeColumn,
 };
+use std::sync::mpsc::{channel, Sender};
+use std::thread::JoinHandle;
 use std::time::Duration;
 
 /// The timeline every row is on.
@@ -24,13 +26,31 @@ const SOLVER: [&str; 4] = [
     "/solver/rhs_evals",
 ];
 
-pub struct RerunSink {
+/// One batch handed from the simulation thread to the recording worker.
+pub struct Batch {
+    pub rows: Columns,
+    pub solver: Columns,
+    pub texts: Vec<TextRow>,
+    /// fmi2DoStep calls (t, h, status), formatted by the worker.
+    pub steps: Vec<(f64, f64, &'static str)>,
+    pub scenes: Vec<(f64, Scene)>,
+}
+
+/// What the worker needs to turn batches into columns.
+#[derive(Clone)]
+struct Layout {
     prefix: String,
-    stream: Option<RecordingStream>,
-    grpc: bool,
     series: Vec<String>,
     root: String,
-    failed: Option<String>,
+}
+
+/// The recording of one instance: the stream, and a worker thread that
+/// serialises the batches so the simulation thread only appends rows.
+pub struct RerunSink {
+    stream: Option<RecordingStream>,
+    grpc: bool,
+    tx: Option<Sender<Batch>>,
+    worker: Option<JoinHandle<Option<String>>>,
 }
 
 /// Rerun's 2D views point y down; the schematics are drawn y up.
@@ -149,26 +169,86 @@ impl RerunSink {
                 )
                 .map_err(err)?;
         }
-        Ok(RerunSink {
+        let layout = Layout {
             prefix,
-            stream: Some(stream),
-            grpc,
             series: series.iter().map(|(_, _, s)| s.entity.clone()).collect(),
             root,
-            failed: None,
+        };
+        let (tx, rx) = channel::<Batch>();
+        let rec = stream.clone();
+        let worker = std::thread::Builder::new()
+            .name("hydroservo-rec".into())
+            .spawn(move || {
+                let mut failed = None;
+                while let Ok(batch) = rx.recv() {
+                    if failed.is_none() {
+                        if let Err(e) = layout.try_send(&rec, batch) {
+                            failed = Some(e);
+                        }
+                    }
+                }
+                failed
+            })
+            .map_err(|e| format!("cannot start the recording thread: {e}"))?;
+        Ok(RerunSink {
+            stream: Some(stream),
+            grpc,
+            tx: Some(tx),
+            worker: Some(worker),
         })
     }
 
-    fn try_send(
-        &self,
-        rows: Columns,
-        solver: Columns,
-        texts: Vec<TextRow>,
-        scenes: Vec<(f64, Scene)>,
-    ) -> Result<(), String> {
-        let Some(rec) = self.stream.as_ref() else {
+    /// Hand a batch to the worker (logging never stops the simulation).
+    pub fn send(&mut self, batch: Batch) {
+        if let Some(tx) = &self.tx {
+            let _ = tx.send(batch);
+        }
+    }
+
+    /// Finish the worker, flush with a timeout and drop the stream (which
+    /// writes the file's footer).
+    pub fn close(&mut self) -> Result<(), String> {
+        drop(self.tx.take());
+        let failed = self
+            .worker
+            .take()
+            .and_then(|w| w.join().unwrap_or(Some("recording thread panicked".into())));
+        let Some(rec) = self.stream.take() else {
             return Ok(());
         };
+        let flushed = rec.flush_with_timeout(FLUSH_TIMEOUT);
+        match (&flushed, self.grpc) {
+            (Err(_), true) => {
+                // a gRPC sink that cannot flush may block its drop forever: leak it instead
+                std::mem::forget(rec);
+            }
+            _ => drop(rec),
+        }
+        if let Some(e) = failed {
+            return Err(format!("some data was not recorded: {e}"));
+        }
+        flushed.map_err(|e| format!("flush failed: {e}"))
+    }
+}
+
+impl Layout {
+    fn try_send(&self, rec: &RecordingStream, batch: Batch) -> Result<(), String> {
+        let Batch {
+            rows,
+            solver,
+            mut texts,
+            steps,
+            scenes,
+        } = batch;
+        for (t, h, status) in steps {
+            let level = if status == "fmi2OK" { "TRACE" } else { "WARN" };
+            texts.push(TextRow {
+                t,
+                level,
+                text: format!("fmi2DoStep(t = {t:.6}, h = {h:e}) -> {status}"),
+            });
+        }
+        texts.sort_by(|a, b| a.t.total_cmp(&b.t));
         if !rows.is_empty() {
             for (entity, values) in self.series.iter().zip(rows.values) {
                 let t = TimeColumn::new_duration_secs(TIMELINE, rows.times.iter().copied());
@@ -268,41 +348,6 @@ impl RerunSink {
         rec.send_columns(format!("{}/schematic/flows", self.root), [times()], cols)
             .map_err(err)?;
         Ok(())
-    }
-
-    /// Send a batch; the first failure is kept for the close (logging never stops the simulation).
-    pub fn send(
-        &mut self,
-        rows: Columns,
-        solver: Columns,
-        texts: Vec<TextRow>,
-        scenes: Vec<(f64, Scene)>,
-    ) {
-        if self.failed.is_some() {
-            return;
-        }
-        if let Err(e) = self.try_send(rows, solver, texts, scenes) {
-            self.failed = Some(e);
-        }
-    }
-
-    /// Flush with a timeout and drop the stream (which writes the file's footer).
-    pub fn close(&mut self) -> Result<(), String> {
-        let Some(rec) = self.stream.take() else {
-            return Ok(());
-        };
-        let flushed = rec.flush_with_timeout(FLUSH_TIMEOUT);
-        match (&flushed, self.grpc) {
-            (Err(_), true) => {
-                // a gRPC sink that cannot flush may block its drop forever: leak it instead
-                std::mem::forget(rec);
-            }
-            _ => drop(rec),
-        }
-        if let Some(e) = self.failed.take() {
-            return Err(format!("some data was not recorded: {e}"));
-        }
-        flushed.map_err(|e| format!("flush failed: {e}"))
     }
 }
 

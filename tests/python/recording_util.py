@@ -68,3 +68,19 @@ def display_factors(md):
         if v.type == "Real":
             out[v.name] = units.get(v.unit, {}).get(v.displayUnit, 1.0) if v.displayUnit else 1.0
     return out
+
+
+def texts(path, entity):
+    """Every TextLog text logged under `entity` (all rows, also several at one time)."""
+    from rerun.experimental import RrdReader
+
+    out = []
+    for c in RrdReader(str(path)).stream().to_chunks():
+        if str(c.entity_path) != entity:
+            continue
+        batch = c.to_record_batch()
+        for name in batch.schema.names:
+            if name.endswith("TextLog:text"):
+                for row in batch.column(name).to_pylist():
+                    out.extend(row or [])
+    return out

@@ -65,8 +65,10 @@ def test_recording_holds_every_series_one_row_per_step_equal_to_the_host_values(
         assert np.allclose(v, got, rtol=1e-6, atol=1e-9 * max(1.0, np.abs(got).max())), name
         assert table[name].unit in df[f"{entity}:SeriesLines:names"].dropna().iloc[0][0] or factors[name] != 1.0
     # the host's calls are logged with their status
-    calls = [x for x in df["/fmi/calls:TextLog:text"].dropna()]
-    flat = " ".join(str(c) for c in calls)
+    from recording_util import texts
+
+    flat = " ".join(texts(rrd, "/fmi/calls"))
+    assert len(texts(rrd, "/fmi/calls")) >= 150
     assert "fmi2DoStep" in flat and "fmi2OK" in flat and "i_diff = 0.01" in flat
     code, text = verify(rrd)
     assert code == 0, text

@@ -56,7 +56,9 @@ impl Output {
     /// Add the model's ready layout (viewer/layouts/<Model>.rbl, made by
     /// make_blueprints.py with axis ranges) to the merged recording.
     pub fn layout(&mut self, model: &str) {
-        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("layouts").join(format!("{model}.rbl"));
+        let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("layouts")
+            .join(format!("{model}.rbl"));
         if p.exists() {
             self.layouts.push(p);
         }
