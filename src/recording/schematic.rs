@@ -179,13 +179,17 @@ pub fn guide(v: &dyn Fn(&str) -> f64) -> Scene {
         [0.0, table_bottom + 12.0],
         [60.0, 12.0],
         STEEL,
-        format!("table h {:.2} um", v("h_table") * 1e6),
+        format!(
+            "table h {:.2} um, pocket P3 {:.3} kgf/cm2",
+            v("h_table") * 1e6,
+            v("P_pocket") / 98066.5
+        ),
     ));
     s.rects.push(rect(
         [0.0, table_bottom + 2.0],
         [15.0, 2.0],
         pressure_color(p3 / 2.0),
-        format!("P3 {:.3} kgf/cm2", v("P_pocket") / 98066.5),
+        "",
     ));
     // standard straight surface below a bracket on the table, the nozzle gap X between
     let gap = v("x_gap") * k;

@@ -41,7 +41,7 @@ def valve():
                 ts("solver", ["/solver/**"]),
                 grid_columns=2),
             column_shares=[2, 3]),
-        rrb.TimePanel(timeline="sim_time"),
+        rrb.TimePanel(timeline="sim_time", play_state="paused"),
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),
     )
@@ -67,7 +67,7 @@ def guide():
                 ts("solver", ["/solver/**"]),
                 grid_columns=2),
             column_shares=[2, 3]),
-        rrb.TimePanel(timeline="sim_time"),
+        rrb.TimePanel(timeline="sim_time", play_state="paused"),
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),
     )

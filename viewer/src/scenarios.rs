@@ -277,7 +277,10 @@ fn valve_sweep(out: &mut Output) -> Result<String, String> {
         (-270.0, 0.0),
     )?;
     rec.flush_blocking().map_err(|e| e.to_string())?;
-    let f3 = pts.iter().find(|(_, g)| g.abs() < std::f64::consts::FRAC_1_SQRT_2).map(|(f, _)| *f);
+    let f3 = pts
+        .iter()
+        .find(|(_, g)| g.abs() < std::f64::consts::FRAC_1_SQRT_2)
+        .map(|(f, _)| *f);
     Ok(format!(
         "measured −3 dB between sweep points below {:?} Hz (friction off)",
         f3
