@@ -135,6 +135,8 @@ impl Instance {
                     Ok(r) => {
                         self.recorder = Some(r);
                         self.log(FMI2_OK, "logEvents", &format!("recording to {t:?}"));
+                        // the initial communication point: values and schematic at the start
+                        self.record_step(self.slave.solver_stats());
                     }
                     Err(e) => self.warn(&format!("Rerun recording off: {e}")),
                 }

@@ -57,9 +57,9 @@ def test_recording_holds_every_series_one_row_per_step_equal_to_the_host_values(
                   "Q_B": "/valve/ports/Q_B", "p_nozzle_left": "/valve/nozzle/p_left",
                   "p_nozzle_right": "/valve/nozzle/p_right", "F_magnetic": "/valve/torque_motor/F_net"}[name]
         t, v = series(df, entity)
-        # one row per communication point, on sim_time
-        assert len(t) == 150, (name, len(t))
-        assert np.allclose(t, np.arange(1, 151) * 1e-3, atol=1e-9)
+        # one row per communication point (the initial one included), on sim_time
+        assert len(t) == 151, (name, len(t))
+        assert np.allclose(t, np.arange(0, 151) * 1e-3, atol=1e-9)
         # the values equal what fmpy received, in the declared display unit
         got = np.interp(t, res["time"], res[name]) * factors[name]
         assert np.allclose(v, got, rtol=1e-6, atol=1e-9 * max(1.0, np.abs(got).max())), name
@@ -140,7 +140,7 @@ def test_two_instances_give_two_separate_recordings(valve, md, tmp_path):
     for f, y in zip(files, finals):
         df = read(f)
         t, v = series(df, "/valve/spool/y")
-        assert len(t) == 50
+        assert len(t) == 51
         assert v[-1] == pytest.approx(y * 1e6, rel=1e-9)
     # they did not mix: opposite currents, opposite spool positions
     assert finals[0] > 0 > finals[1]

@@ -8,6 +8,7 @@ import subprocess
 import numpy as np
 import pytest
 
+from conftest import FMU_DIR
 from recording_util import REPO, free_port, rerun_cli, viewer_binary
 
 
@@ -18,7 +19,8 @@ def shot(tmp_path_factory):
         pytest.fail("viewer binary missing: cargo build --release --workspace")
     out = tmp_path_factory.mktemp("viewer")
     r = subprocess.run([str(viewer), "valve-step", "--out", str(out), "--no-open"], capture_output=True,
-                       text=True, timeout=300, cwd=REPO)
+                       text=True, timeout=300, cwd=REPO,
+                       env={**os.environ, "HYDROSERVO_FMU_DIR": str(FMU_DIR)})
     assert r.returncode == 0, r.stderr
     rrd = out / "valve-step.rrd"
     assert rrd.exists()
