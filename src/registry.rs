@@ -2,6 +2,7 @@
 
 use crate::model::{Event, Model};
 use crate::model_description::model_description;
+use crate::models::feed_axis::FeedAxis;
 use crate::models::hydrostatic_guide::HydrostaticGuide;
 use crate::models::servo_valve::ServoValve;
 use crate::simulation::{CallError, CallResult, Phase, Simulation};
@@ -157,7 +158,11 @@ fn entry<M: Model>() -> ModelEntry {
 
 /// Every model served by this library.
 pub fn models() -> Vec<ModelEntry> {
-    vec![entry::<ServoValve>(), entry::<HydrostaticGuide>()]
+    vec![
+        entry::<ServoValve>(),
+        entry::<HydrostaticGuide>(),
+        entry::<FeedAxis>(),
+    ]
 }
 
 /// The model whose instantiation token is `token`.

@@ -274,6 +274,24 @@ pub const UNITS: &[UnitDef] = &[
         rad: 0,
         display: &[],
     },
+    UnitDef {
+        name: "1/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        a: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m/(s.A)",
+        kg: 0,
+        m: 1,
+        s: -1,
+        a: -1,
+        rad: 0,
+        display: &[("mm/s/mA", 1.0)],
+    },
 ];
 
 /// Look up a unit definition by name.

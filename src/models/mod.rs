@@ -1,4 +1,5 @@
 //! The models served by the one cdylib.
 
+pub mod feed_axis;
 pub mod hydrostatic_guide;
 pub mod servo_valve;

@@ -108,7 +108,7 @@ impl Recorder {
         }
         #[cfg(not(feature = "rerun"))]
         {
-            let _ = (target, instance, &series, placement);
+            let _ = (target, model, instance, &series, placement);
             Err("this binary was built without the `rerun` feature: recording is off".into())
         }
         #[cfg(feature = "rerun")]

@@ -40,6 +40,7 @@ pub fn legend(model: &str) -> &'static str {
     match model {
         "ServoValve" => "ServoValve schematic (mm). Flapper displacement ×300, armature rotation ×300, spool displacement ×30; nozzle colour = back pressure (blue 0 → red p_S); arrows = port flows (10 mm = 10 L/min).",
         "HydrostaticGuide" => "HydrostaticGuide schematic (mm). Heights ×200 (100 µm film = 20 mm), guide waviness and straight-surface height ×200, spool ×20; arrows = port and film flows (10 mm = 10 cm³/s).",
+        "FeedAxis" => "FeedAxis schematic (mm). Positions ×400 (the 0.5 m stroke = 200 mm); chamber colour = pressure (blue 0 → red 70 kgf/cm²); arrows = valve flows (10 mm = 10 L/min).",
         _ => "",
     }
 }
@@ -242,6 +243,65 @@ pub fn guide(v: &dyn Fn(&str) -> f64) -> Scene {
     s
 }
 
+/// FeedAxis: the cylinder with its piston and chambers, the table it drives, the flows.
+pub fn axis(v: &dyn Fn(&str) -> f64) -> Scene {
+    let k = 400.0; // m → mm ×0.4
+    let stroke = v("stroke").max(1e-3) * k;
+    let x = v("x_table") * k;
+    let full = 70.0 * 98066.5;
+    let mut s = Scene::default();
+    let left = -stroke / 2.0 - 10.0;
+    // barrel and chambers either side of the piston
+    s.rects
+        .push(rect([0.0, 0.0], [stroke / 2.0 + 12.0, 12.0], GREY, ""));
+    let pa = v("p_A");
+    let pb = v("p_B");
+    let piston = left + 10.0 + x;
+    s.rects.push(rect(
+        [(left + piston) / 2.0, 0.0],
+        [((piston - left) / 2.0).max(0.1), 10.0],
+        pressure_color(pa / full),
+        format!("p_A {:.1} bar", pa / 1e5),
+    ));
+    let right = stroke / 2.0 + 10.0;
+    s.rects.push(rect(
+        [(piston + right) / 2.0, 0.0],
+        [((right - piston) / 2.0).max(0.1), 10.0],
+        pressure_color(pb / full),
+        format!("p_B {:.1} bar", pb / 1e5),
+    ));
+    s.rects.push(rect([piston, 0.0], [2.5, 10.0], STEEL, ""));
+    // rod and table
+    s.lines.push(line(&[[piston, 0.0], [piston, 22.0]], STEEL));
+    s.rects.push(rect(
+        [piston, 30.0],
+        [40.0, 8.0],
+        STEEL,
+        format!(
+            "table x {:.2} mm, v {:.2} mm/s, error {:.1} um",
+            v("x_table") * 1e3,
+            v("v_table") * 1e3,
+            v("following_error") * 1e6
+        ),
+    ));
+    // guide under the table
+    s.rects
+        .push(rect([0.0, 20.0], [stroke / 2.0 + 50.0, 1.0], DARK, ""));
+    // valve flows at the ports
+    let q = 1.0 / (1e-3 / 60.0);
+    s.arrows.push(arrow(
+        [left, -16.0],
+        [0.0, v("Q_A") * q],
+        format!("Q_A {:.2} L/min", v("Q_A") * q),
+    ));
+    s.arrows.push(arrow(
+        [right, -16.0],
+        [0.0, v("Q_B") * q],
+        format!("Q_B {:.2} L/min", v("Q_B") * q),
+    ));
+    s
+}
+
 /// Draws a scene from a lookup of the model's values by name.
 pub type Draw = fn(&dyn Fn(&str) -> f64) -> Scene;
 
@@ -250,6 +310,7 @@ pub fn for_model(model: &str) -> Option<Draw> {
     match model {
         "ServoValve" => Some(valve),
         "HydrostaticGuide" => Some(guide),
+        "FeedAxis" => Some(axis),
         _ => None,
     }
 }

@@ -1,0 +1,319 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FeedAxis" guid="{fa105963-ee84-2a1d-0907-f5a853b6e124}" description="Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="FeedAxis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="kgf/cm2" factor="1.0197162129779282e-5"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="um" factor="1000000"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="cm" factor="100"/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+      <DisplayUnit name="mA" factor="1000"/>
+    </Unit>
+    <Unit name="m3/s">
+      <BaseUnit m="3" s="-1"/>
+      <DisplayUnit name="L/min" factor="60000"/>
+      <DisplayUnit name="cm3/s" factor="1000000"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kgf" factor="0.10197162129779283"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="g" factor="1000"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="cm2" factor="10000"/>
+      <DisplayUnit name="mm2" factor="1000000"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="cm3" factor="1000000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kgf/cm" factor="0.0010197162129779282"/>
+    </Unit>
+    <Unit name="Pa.s">
+      <BaseUnit kg="1" m="-1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m/(s.A)">
+      <BaseUnit m="1" s="-1" A="-1"/>
+      <DisplayUnit name="mm/s/mA" factor="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Physical events: end stops, contact, cavitation and pressure clamps"/>
+    <Category name="logSolver" description="Internal integrator statistics per communication step"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusError" description="Errors: rejected calls and values, with the reason"/>
+    <Category name="logStatusFatal" description="Fatal errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="6" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="x_cmd" valueReference="0" description="External position command from the NC (used when use_profile = false); velocity feed-forward takes its rate from fmi2SetRealInputDerivatives or the last two values" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="-10" max="10" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="Q_A" valueReference="1" description="Flow from the valve into chamber A (the chamber at x = 0; positive into the cylinder)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" min="-0.01" max="0.01" start="0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="Q_B" valueReference="2" description="Flow from the valve into chamber B (the chamber at x = stroke; positive into the cylinder)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" min="-0.01" max="0.01" start="0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="F_cut" valueReference="3" description="Cutting force along the axis; positive opposes positive motion (acts on the table as -F_cut)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kgf" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="K_v" valueReference="4" description="Position loop gain [1/s] (velocity per following error): i_cmd = (K_v*(x_ref - x) + velocity_feedforward*v_ref)/K_q; 0 opens the loop" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0" max="1000" start="20"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="velocity_feedforward" valueReference="5" description="Fraction of the reference velocity fed forward (0 = pure P loop, following error v/K_v; 1 = full feed-forward)" causality="parameter" variability="tunable" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="use_profile" valueReference="6" description="true: the built-in trapezoidal move from x0 to x_target is the position reference; false: the input x_cmd is" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="rerun_recording" valueReference="7" description="Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="rerun_recording_id" valueReference="8" description="Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="rerun_entity_root" valueReference="9" description="Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other; with a prefix the instance sends no blueprint of its own" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="rel_tol" valueReference="10" description="Relative tolerance of the internal Rosenbrock (RODAS4) integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1e-12" max="0.1" start="1e-6"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="x_target" valueReference="11" description="End point of the built-in move (within the stroke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="feed_rate" valueReference="12" description="Feed rate: the cruise speed of the trapezoidal move (a short move peaks below it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" max="2" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="accel" valueReference="13" description="Acceleration and deceleration of the trapezoidal move" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" max="100" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="move_start" valueReference="14" description="Time the built-in move starts (the reference rests at x0 before)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="K_q" valueReference="15" description="Velocity gain of valve and cylinder [m/(s.A)], table speed per ampere: ServoValve rated flow 10 L/min at 20 mA over A_A = 10 cm2 (recompute when the areas change)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/(s.A)" max="10000" start="8.333333333333334"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="i_max" valueReference="16" description="Saturation of the valve current command, +-i_max (the ServoValve&apos;s full scale)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="A" displayUnit="mA" max="0.05" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="A_A" valueReference="17" description="Piston area on the A side (pressure p_A pushes the table towards +x)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" max="1" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="A_B" valueReference="18" description="Piston area on the B side (annulus; equal to A_A for the symmetric double-rod cylinder)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" max="1" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="stroke" valueReference="19" description="Stroke L: end stops at x = 0 (A-end) and x = L (B-end)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" max="10" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="V_A0" valueReference="20" description="Dead volume of chamber A (at x = 0) including the line to the valve: V_A = V_A0 + A_A*x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" max="1" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="V_B0" valueReference="21" description="Dead volume of chamber B (at x = L) including the line to the valve: V_B = V_B0 + A_B*(L - x)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" max="1" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="bulk_modulus" valueReference="22" description="Effective bulk modulus of the oil in the chambers and lines" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" max="100000000000" start="1400000000"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="C_i" valueReference="23" description="Internal (cross-piston) laminar leakage conductance, Q_Li = C_i*(p_A - p_B); the default gives the hydraulic damping ratio 0.1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="5e-12"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="C_e" valueReference="24" description="External laminar leakage conductance of each chamber to tank (gauge 0), Q_Le = C_e*p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="p_init" valueReference="25" description="Initial mean chamber pressure (half the ServoValve&apos;s 70 kgf/cm2 supply); p_A, p_B start at it, balanced against the initial F_cut" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="kgf/cm2" min="0" max="98066500" start="3432327.5"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="stop_stiffness" valueReference="26" description="Contact stiffness of the end stops (critically damped against the moving mass)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" max="1000000000000" start="1000000000"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="x0" valueReference="27" description="Initial table (piston) position from the A-end (within the stroke); the move starts here" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="10" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="M" valueReference="28" description="Moving mass: table, workpiece, piston and rod" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" max="100000" start="200"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="eta" valueReference="29" description="Oil viscosity in the guide film (the HydrostaticGuide&apos;s Table 1: 1.40e-7 kgf.s/cm2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" max="10" start="0.013729310000000002"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="A_film" valueReference="30" description="Sheared land area of the hydrostatic guide pads: film friction F = eta*A_film*v/h_film" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" max="100" start="0.03"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="h_film" valueReference="31" description="Guide film thickness (the HydrostaticGuide&apos;s H0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" max="0.01" start="9.999999999999999e-5"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="F_coulomb" valueReference="32" description="Coulomb (sliding) friction of the cylinder seals; 0 = the hydrostatic ideal" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kgf" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="F_stribeck" valueReference="33" description="Breakaway friction above F_coulomb, fading with speed: (F_coulomb + F_stribeck*exp(-(v/v_stribeck)^2))*tanh(v/v_creep)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kgf" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="v_stribeck" valueReference="34" description="Stribeck velocity: the breakaway excess fades over this speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" max="1" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="v_creep" valueReference="35" description="Regularisation speed of the Coulomb/Stribeck friction (creep speed when it holds the table)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" max="1" start="9.999999999999999e-6"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="F_normal_extra" valueReference="36" description="Vertical load on the guide besides the table weight (workpiece, clamping; negative subtracts, e.g. -weight_mg of a guide model that counts its own weight)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kgf" min="-1000000" max="1000000" start="0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="cut_normal_ratio" valueReference="37" description="Vertical (guide) component of the cutting force per unit F_cut" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-2" max="2" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="lin_f_h" valueReference="38" description="Hydraulic natural frequency at x0: sqrt(beta*(A_A^2/V_A + A_B^2/V_B)/M)/(2 pi) (= sqrt(4 beta A^2/(V_t M))/(2 pi) at mid-stroke, symmetric)" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="lin_zeta_h" valueReference="39" description="Damping ratio of the hydraulic mode at x0 from leakage and film friction (valve blocked); an ideal-valve P loop is stable for K_v &lt; 2 zeta omega_h" causality="calculatedParameter" variability="fixed">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="i_cmd" valueReference="40" description="Valve current command (to the ServoValve&apos;s i_diff), saturated at +-i_max" causality="output" variability="continuous">
+      <Real unit="A" displayUnit="mA"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="p_A" valueReference="41" description="Chamber A pressure (gauge, not below absolute vacuum; to the valve&apos;s p_A)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="p_B" valueReference="42" description="Chamber B pressure (gauge, not below absolute vacuum; to the valve&apos;s p_B)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="x_table" valueReference="43" description="Table (piston) position from the A-end" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="v_table" valueReference="44" description="Table velocity" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="following_error" valueReference="45" description="Following error x_ref - x_table" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="x_ref" valueReference="46" description="Position reference: the trapezoidal move or x_cmd" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="v_ref" valueReference="47" description="Reference velocity: of the trapezoidal move, or the rate of x_cmd" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="F_normal" valueReference="48" description="Vertical load handed to the guide: M*g + F_normal_extra + cut_normal_ratio*F_cut" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="F_friction" valueReference="49" description="Friction on the table, opposing v: guide film shear plus Coulomb/Stribeck" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="F_stop" valueReference="50" description="End-stop contact force on the piston (positive pushes towards +x; 0 off the stops)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="41" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="47" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="48" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="49" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="" dependenciesKind=""/>
+      <Unknown index="51" dependencies="" dependenciesKind=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,364 @@
+//! FeedAxis: a hydraulic machine-tool feed axis — a double-acting cylinder
+//! with compressible oil moving a table on a hydrostatic guide, closed by an
+//! NC position loop (P with optional velocity feed-forward) whose current
+//! command drives the servo valve.
+//!
+//! State (4): table position x (from the A-end), velocity v, and the chamber
+//! pressures p_A, p_B. The valve is outside the FMU: its flows Q_A, Q_B are
+//! inputs, the current command and the chamber pressures outputs. The
+//! position reference is the built-in trapezoidal move (`use_profile`) or the
+//! input `x_cmd`.
+
+pub mod controller;
+pub mod cylinder;
+pub mod params;
+pub mod profile;
+pub mod variables;
+
+use crate::model::{Event, Model};
+use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
+use crate::units::G0;
+use crate::variables::Store;
+use controller::Gains;
+use nalgebra::SVector;
+use params::AxisParams;
+use profile::{Sample, Trapezoid};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use variables::P_VACUUM;
+pub use variables::{FA, VARIABLES};
+
+/// Number of states.
+pub const N: usize = 4;
+pub type State = SVector<f64, N>;
+
+/// Scale of each state for the absolute tolerance (abs_tol = rel_tol × scale):
+/// x [m], v [m/s], p_A, p_B [Pa].
+const STATE_SCALE: [f64; N] = [1e-3, 1e-3, 1e5, 1e5];
+
+/// The table counts as off an end stop once it is this far inside the stroke
+/// (hysteresis against event chatter) [m].
+const STOP_RELEASE: f64 = 1e-6;
+/// Cavitation counts as ended once both chambers are this far above vacuum [Pa].
+const CAVITATION_RELEASE: f64 = 1e3;
+
+/// Inputs held constant over a communication step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    pub x_cmd: f64,
+    pub q_a: f64,
+    pub q_b: f64,
+    pub f_cut: f64,
+}
+
+impl Inputs {
+    pub fn from_store(s: &Store) -> Self {
+        let r = |v: FA| s.real(v as u32);
+        Inputs {
+            x_cmd: r(FA::x_cmd),
+            q_a: r(FA::Q_A),
+            q_b: r(FA::Q_B),
+            f_cut: r(FA::F_cut),
+        }
+    }
+}
+
+/// The right-hand side for one communication step.
+pub struct AxisOde<'a> {
+    pub p: &'a AxisParams,
+    pub u: Inputs,
+}
+
+impl OdeSystem<N> for AxisOde<'_> {
+    #[inline]
+    fn rhs(&self, _t: f64, s: &State) -> State {
+        let (p, u) = (self.p, &self.u);
+        let (x, v) = (s[0], s[1]);
+        let (pa, pb, _) = cylinder::clamped_pressures(s[2], s[3]);
+        let (dpa, dpb) = cylinder::pressure_rates(p, x, v, s[2], s[3], u.q_a, u.q_b);
+        State::new(
+            v,
+            cylinder::acceleration(p, x, v, pa, pb, u.f_cut),
+            dpa,
+            dpb,
+        )
+    }
+}
+
+/// Physical events reported once per transition.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct EventFlags {
+    at_stop_a: bool,
+    at_stop_b: bool,
+    cavitating: bool,
+    saturated: bool,
+}
+
+/// One FeedAxis instance after initialisation.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct FeedAxis {
+    pub params: AxisParams,
+    pub profile: Trapezoid,
+    x: [f64; N],
+    solver: Rodas4,
+    flags: EventFlags,
+    /// x_cmd at the start of the last step (time, value), for its rate.
+    cmd_prev: Option<(f64, f64)>,
+    /// Linear theory at x0: natural frequency [Hz] and damping ratio.
+    theory: (f64, f64),
+}
+
+impl FeedAxis {
+    pub fn state(&self) -> State {
+        State::from_column_slice(&self.x)
+    }
+
+    fn options(&self) -> SolverOptions<N> {
+        let mut abs_tol = [0.0; N];
+        for (a, s) in abs_tol.iter_mut().zip(STATE_SCALE) {
+            *a = self.params.rel_tol * s;
+        }
+        SolverOptions {
+            rel_tol: self.params.rel_tol,
+            abs_tol,
+            h_max: 1e-3,
+            h_min: 1e-14,
+            max_steps_per_call: 2_000_000,
+        }
+    }
+
+    /// At rest at x0 with the mean pressure p_init and the piston force
+    /// balancing the initial cutting force: p_A·A_A − p_B·A_B = F_cut,
+    /// p_A + p_B = 2·p_init (p_A = p_B = p_init for the symmetric cylinder
+    /// without load).
+    pub fn initial_state(p: &AxisParams, u: &Inputs) -> State {
+        let pa = (u.f_cut + 2.0 * p.p_init * p.a_b) / (p.a_a + p.a_b);
+        let pb = 2.0 * p.p_init - pa;
+        State::new(p.x0, 0.0, pa.max(P_VACUUM), pb.max(P_VACUUM))
+    }
+
+    /// Linear theory at x0: f_h = ω_h/2π [Hz] and ζ_h.
+    pub fn linear_theory(p: &AxisParams) -> (f64, f64) {
+        (
+            cylinder::natural_frequency(p, p.x0) / (2.0 * PI),
+            cylinder::damping_ratio(p, p.x0),
+        )
+    }
+
+    /// The position reference at time `t`: the trapezoidal move, or x_cmd
+    /// with its rate (the host's derivative, else the slope since the start
+    /// of the last step, else 0).
+    pub fn reference(&self, store: &Store, t: f64) -> Sample {
+        if self.params.use_profile {
+            return self.profile.sample(t);
+        }
+        let vr = FA::x_cmd as u32;
+        let x = store.real(vr);
+        let v = match (store.derivative(vr), self.cmd_prev) {
+            (Some(d), _) => d,
+            (None, Some((tp, xp))) if t > tp => (x - xp) / (t - tp),
+            _ => 0.0,
+        };
+        Sample { x, v, a: 0.0 }
+    }
+}
+
+impl Model for FeedAxis {
+    const NAME: &'static str = "FeedAxis";
+    const DESCRIPTION: &'static str = "Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve";
+    const VARIABLES: &'static [crate::variables::Var] = VARIABLES;
+    const STOP_TIME: f64 = 6.0;
+    const STEP_SIZE: f64 = 1e-3;
+    const DOC_HTML: &'static str = include_str!("doc.html");
+
+    fn doc_generated() -> String {
+        let p = AxisParams::from_store(&Store::new(VARIABLES));
+        let g = Gains::from_store(&Store::new(VARIABLES));
+        let (f_h, zeta) = Self::linear_theory(&p);
+        let w_h = 2.0 * PI * f_h;
+        let m = Trapezoid::new(p.x0, p.x_target, p.move_start, p.feed_rate, p.accel);
+        let rows = [
+            (
+                "hydraulic natural frequency f_h at x0",
+                format!("{f_h:.2} Hz (ω_h = {w_h:.1} rad/s)"),
+            ),
+            (
+                "hydraulic damping ratio ζ_h (valve blocked)",
+                format!("{zeta:.3}"),
+            ),
+            (
+                "P-loop stability limit with an ideal valve, 2ζ_hω_h",
+                format!("{:.1} 1/s (K_v = {:.1} 1/s)", 2.0 * zeta * w_h, g.k_v),
+            ),
+            (
+                "steady following error at the feed rate, v/K_v",
+                format!("{:.1} µm", p.feed_rate / g.k_v * 1e6),
+            ),
+            (
+                "static compliance under F_cut, C_i/(A_A²·K_v) (ideal valve, C_e = 0)",
+                format!("{:.3} µm/N", p.c_i / (p.a_a * p.a_a * g.k_v) * 1e6),
+            ),
+            (
+                "move x0 → x_target",
+                format!(
+                    "{:.1} mm in {:.3} s, peak {:.1} mm/s",
+                    (p.x_target - p.x0) * 1e3,
+                    m.t_end() - m.t_start,
+                    m.v_peak * 1e3
+                ),
+            ),
+        ];
+        let mut s = String::from("<h2>Figures of the default parameters</h2>\n<table>\n");
+        for (k, v) in rows {
+            s.push_str(&format!("<tr><td>{k}</td><td>{v}</td></tr>\n"));
+        }
+        s.push_str("</table>\n");
+        s
+    }
+
+    fn initialize(store: &Store, _start_time: f64) -> Result<Self, String> {
+        let params = AxisParams::from_store(store);
+        params.validate()?;
+        let u = Inputs::from_store(store);
+        let x = Self::initial_state(&params, &u);
+        let mut arr = [0.0; N];
+        arr.copy_from_slice(x.as_slice());
+        Ok(FeedAxis {
+            profile: Trapezoid::new(
+                params.x0,
+                params.x_target,
+                params.move_start,
+                params.feed_rate,
+                params.accel,
+            ),
+            theory: Self::linear_theory(&params),
+            params,
+            x: arr,
+            solver: Rodas4::new(),
+            flags: EventFlags::default(),
+            cmd_prev: None,
+        })
+    }
+
+    fn do_step(
+        &mut self,
+        store: &Store,
+        t: f64,
+        h: f64,
+        events: &mut Vec<Event>,
+    ) -> Result<(), String> {
+        let u = Inputs::from_store(store);
+        self.cmd_prev = Some((t, u.x_cmd));
+        let opts = self.options();
+        let ode = AxisOde { p: &self.params, u };
+        let mut x = self.state();
+        self.solver
+            .integrate(&ode, &opts, t, t + h, &mut x)
+            .map_err(|e| e.to_string())?;
+        self.x.copy_from_slice(x.as_slice());
+        self.report_events(store, t + h, events);
+        Ok(())
+    }
+
+    fn write_outputs(&self, store: &mut Store, t: f64) {
+        let p = &self.params;
+        let u = Inputs::from_store(store);
+        let g = Gains::from_store(store);
+        let s = self.state();
+        let (x, v) = (s[0], s[1]);
+        let (pa, pb, _) = cylinder::clamped_pressures(s[2], s[3]);
+        let r = self.reference(store, t);
+        let cmd = controller::current(p, &g, r.x, r.v, x);
+        let mut set = |var: FA, value: f64| store.set_real(var as u32, value);
+        set(FA::lin_f_h, self.theory.0);
+        set(FA::lin_zeta_h, self.theory.1);
+        set(FA::i_cmd, cmd.i);
+        set(FA::p_A, pa);
+        set(FA::p_B, pb);
+        set(FA::x_table, x);
+        set(FA::v_table, v);
+        set(FA::following_error, r.x - x);
+        set(FA::x_ref, r.x);
+        set(FA::v_ref, r.v);
+        set(
+            FA::F_normal,
+            p.mass * G0 + p.f_normal_extra + p.cut_normal_ratio * u.f_cut,
+        );
+        set(FA::F_friction, cylinder::friction_force(p, v));
+        set(FA::F_stop, cylinder::stop_force(p, x, v));
+    }
+
+    fn solver_stats(&self) -> SolverStats {
+        self.solver.stats
+    }
+}
+
+impl FeedAxis {
+    fn report_events(&mut self, store: &Store, t: f64, events: &mut Vec<Event>) {
+        let p = self.params;
+        let s = self.state();
+        let (x, v) = (s[0], s[1]);
+        let f_stop = cylinder::stop_force(&p, x, v);
+        let stops = [
+            (
+                x <= 0.0,
+                x > STOP_RELEASE,
+                &mut self.flags.at_stop_a,
+                "A-end",
+            ),
+            (
+                x >= p.stroke,
+                x < p.stroke - STOP_RELEASE,
+                &mut self.flags.at_stop_b,
+                "B-end",
+            ),
+        ];
+        for (hit, free, flag, end) in stops {
+            if !*flag && hit {
+                events.push(Event::warning(format!(
+                    "t = {t:.6} s: table at the {end} stop (x = {:.4} mm, v = {:.2} mm/s, F_stop = {:.0} N)",
+                    x * 1e3,
+                    v * 1e3,
+                    f_stop
+                )));
+                *flag = true;
+            } else if *flag && free {
+                events.push(Event::warning(format!(
+                    "t = {t:.6} s: table left the {end} stop (x = {:.4} mm)",
+                    x * 1e3
+                )));
+                *flag = false;
+            }
+        }
+        let (_, _, cav) = cylinder::clamped_pressures(s[2], s[3]);
+        let released = s[2].min(s[3]) > P_VACUUM + CAVITATION_RELEASE;
+        if !self.flags.cavitating && cav {
+            events.push(Event::warning(format!(
+                "t = {t:.6} s: chamber pressure clamped at absolute vacuum (cavitation; p_A = {:.3}, p_B = {:.3} kgf/cm2)",
+                s[2].max(P_VACUUM) / crate::units::KGF_PER_CM2,
+                s[3].max(P_VACUUM) / crate::units::KGF_PER_CM2
+            )));
+            self.flags.cavitating = true;
+        } else if self.flags.cavitating && released {
+            events.push(Event::warning(format!("t = {t:.6} s: cavitation ended")));
+            self.flags.cavitating = false;
+        }
+        let r = self.reference(store, t);
+        let cmd = controller::current(&p, &Gains::from_store(store), r.x, r.v, x);
+        if cmd.saturated != self.flags.saturated {
+            events.push(Event::info(
+                "logEvents",
+                if cmd.saturated {
+                    format!(
+                        "t = {t:.6} s: current command saturated at {:+.1} mA (following error {:.3} mm)",
+                        cmd.i * 1e3,
+                        (r.x - x) * 1e3
+                    )
+                } else {
+                    format!("t = {t:.6} s: current command back within +-{:.1} mA", p.i_max * 1e3)
+                },
+            ));
+            self.flags.saturated = cmd.saturated;
+        }
+    }
+}
