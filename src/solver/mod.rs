@@ -87,6 +87,23 @@ pub struct SolverOptions<const N: usize> {
 }
 
 impl<const N: usize> SolverOptions<N> {
+    /// Options for a model whose state `i` has the typical magnitude
+    /// `scale[i]`: abs_tol_i = rel_tol · scale_i, steps up to `h_max`.
+    pub fn scaled(rel_tol: f64, scale: [f64; N], h_max: f64) -> Self {
+        let mut abs_tol = [0.0; N];
+        for (a, s) in abs_tol.iter_mut().zip(scale) {
+            *a = rel_tol * s;
+        }
+        SolverOptions {
+            rel_tol,
+            abs_tol,
+            h_max,
+            h_min: 1e-14,
+            max_steps_per_call: 2_000_000,
+        }
+    }
+
+
     /// Options with one absolute tolerance for every component, no step-size
     /// limits (`h_max = ∞`, `h_min = 0`) and at most 100 000 step attempts
     /// per call.

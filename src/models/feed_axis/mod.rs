@@ -114,17 +114,7 @@ impl FeedAxis {
     }
 
     fn options(&self) -> SolverOptions<N> {
-        let mut abs_tol = [0.0; N];
-        for (a, s) in abs_tol.iter_mut().zip(STATE_SCALE) {
-            *a = self.params.rel_tol * s;
-        }
-        SolverOptions {
-            rel_tol: self.params.rel_tol,
-            abs_tol,
-            h_max: 1e-3,
-            h_min: 1e-14,
-            max_steps_per_call: 2_000_000,
-        }
+        SolverOptions::scaled(self.params.rel_tol, STATE_SCALE, 1e-3)
     }
 
     /// At rest at x0 with the mean pressure p_init and the piston force

@@ -167,17 +167,7 @@ impl HydrostaticGuide {
     }
 
     fn options(&self) -> SolverOptions<N> {
-        let mut abs_tol = [0.0; N];
-        for (a, s) in abs_tol.iter_mut().zip(STATE_SCALE) {
-            *a = self.params.rel_tol * s;
-        }
-        SolverOptions {
-            rel_tol: self.params.rel_tol,
-            abs_tol,
-            h_max: 1e-2,
-            h_min: 1e-14,
-            max_steps_per_call: 2_000_000,
-        }
+        SolverOptions::scaled(self.params.rel_tol, STATE_SCALE, 1e-2)
     }
 
     /// Steady state for the inputs: Newton on the two force balances (table,

@@ -148,17 +148,7 @@ impl ServoValve {
     }
 
     fn options(&self) -> SolverOptions<N> {
-        let mut abs_tol = [0.0; N];
-        for (a, s) in abs_tol.iter_mut().zip(STATE_SCALE) {
-            *a = self.params.rel_tol * s;
-        }
-        SolverOptions {
-            rel_tol: self.params.rel_tol,
-            abs_tol,
-            h_max: 1e-3,
-            h_min: 1e-14,
-            max_steps_per_call: 2_000_000,
-        }
+        SolverOptions::scaled(self.params.rel_tol, STATE_SCALE, 1e-3)
     }
 
     /// Steady state for a constant current (no dither): static torque balance,
