@@ -103,7 +103,6 @@ impl<const N: usize> SolverOptions<N> {
         }
     }
 
-
     /// Options with one absolute tolerance for every component, no step-size
     /// limits (`h_max = ∞`, `h_min = 0`) and at most 100 000 step attempts
     /// per call.
