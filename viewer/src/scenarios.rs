@@ -33,6 +33,7 @@ pub const NAMES: &[(&str, &str)] = &[
     ("guide-load-step", "HydrostaticGuide: +10 % load step, closed loop"),
     ("guide-waviness", "HydrostaticGuide: 10 µm, 0.5 Hz guide waviness, closed vs open loop"),
     ("guide-bode", "HydrostaticGuide: open-loop Bode G1 = y/x, G2 = h/y, measured vs the paper's theory"),
+    ("demo", "NC axis: ServoValve → FeedAxis → HydrostaticGuide, a positioning move with a cutting-force step"),
 ];
 
 fn recorded(out: &mut Output, instance: &str, root: &str) -> Vec<(&'static str, Param)> {
@@ -52,6 +53,7 @@ pub fn run(name: &str, out: &mut Output) -> Result<String, String> {
         "guide-load-step" => guide_load_step(out),
         "guide-waviness" => guide_waviness(out),
         "guide-bode" => guide_bode(out),
+        "demo" => demo(out),
         _ => Err(format!("unknown scenario '{name}'")),
     }
 }
@@ -566,4 +568,172 @@ impl PrefixedRec<'_> {
         }
         Ok(())
     }
+}
+
+/// The coupled NC axis: the valve feeds the axis cylinder, the axis hands its
+/// vertical load to the guide, the guide sees a waviness looked up at the
+/// table position. Fixed-step Gauss-Seidel master at 1 ms; each FMU records
+/// itself (its own recording in the merged file); the viewer adds an overview.
+fn demo(out: &mut Output) -> Result<String, String> {
+    let (valve_fmu, axis_fmu, guide_fmu) = (
+        Fmu::load("ServoValve")?,
+        Fmu::load("FeedAxis")?,
+        Fmu::load("HydrostaticGuide")?,
+    );
+    let rec = |out: &mut Output, name: &str| vec![("rerun_recording", Param::Str(out.part(name)))];
+    let mut vp = rec(out, "valve");
+    vp.push(("dither_amplitude", Param::Real(3e-3)));
+    let mut valve = valve_fmu.start("valve", &vp, 10.0)?;
+    let mut axis = axis_fmu.start("axis", &rec(out, "axis"), 10.0)?;
+    let mut guide = guide_fmu.start("guide", &rec(out, "guide"), 10.0)?;
+    // the pad is sized for the table weight it carries at the operating point;
+    // the axis hands it the change of its vertical load (cutting force share)
+    let w0 = axis.get("F_normal")?;
+    let bp = Blueprint::new(
+        Grid::new([
+            TimeSeriesView::new("position [mm]")
+                .with_contents(["/demo/x_table", "/demo/x_ref"])
+                .into(),
+            TimeSeriesView::new("following error [um]")
+                .with_origin("/demo/following_error")
+                .into(),
+            TimeSeriesView::new("valve current [mA]")
+                .with_origin("/demo/i_cmd")
+                .into(),
+            TimeSeriesView::new("film thickness [um]")
+                .with_origin("/demo/H_film")
+                .into(),
+            TimeSeriesView::new("straightness error [um]")
+                .with_origin("/demo/straightness_error")
+                .into(),
+            TimeSeriesView::new("cutting force [N]")
+                .with_origin("/demo/F_cut")
+                .into(),
+        ])
+        .with_grid_columns(2),
+    )
+    .with_time_panel(TimePanel::new().with_timeline("sim_time"));
+    let own = out.viewer_stream("hydroservo-demo", Some(bp))?;
+    let h = 1e-3;
+    let n = 8000;
+    let (mut e_cruise, mut n_cruise) = (0.0, 0);
+    let (mut h_min, mut h_max, mut straight): (f64, f64, f64) = (f64::MAX, f64::MIN, 0.0);
+    let mut rows: Vec<[f64; 7]> = Vec::with_capacity(n);
+    let mut reached = None;
+    let mut t_straight = 0.0;
+    let mut straight_cruise: f64 = 0.0;
+    let target = axis.get("x_target")?;
+    for k in 0..n {
+        let t = k as f64 * h;
+        let (i, pa, pb) = (axis.get("i_cmd")?, axis.get("p_A")?, axis.get("p_B")?);
+        valve.set("i_diff", i)?;
+        valve.set("p_A", pa)?;
+        valve.set("p_B", pb)?;
+        valve.step(h)?;
+        let (qa, qb) = (valve.get("Q_A")?, valve.get("Q_B")?);
+        axis.set("Q_A", qa)?;
+        axis.set("Q_B", qb)?;
+        let f_cut = if t >= 3.0 { 500.0 } else { 0.0 };
+        axis.set("F_cut", f_cut)?;
+        axis.step(h)?;
+        let x = axis.get("x_table")?;
+        // extra vertical load on the guide; waviness 5 um at a 20 mm pitch along the stroke
+        guide.set("F_ext", axis.get("F_normal")? - w0)?;
+        guide.set("w_guide", 5e-6 * (2.0 * PI * x / 0.02).sin())?;
+        guide.step(h)?;
+        let (e, v_ref, xr) = (
+            axis.get("following_error")?,
+            axis.get("v_ref")?,
+            axis.get("x_ref")?,
+        );
+        let (hf, se) = (guide.get("H_film")?, guide.get("straightness_error")?);
+        if (v_ref - axis.get("feed_rate")?).abs() < 1e-9 && f_cut == 0.0 {
+            e_cruise += e;
+            n_cruise += 1;
+        }
+        if reached.is_none() && (x - target).abs() < 10e-6 && (xr - target).abs() < 1e-12 {
+            reached = Some(t + h);
+        }
+        if t > 0.5 {
+            h_min = h_min.min(hf);
+            h_max = h_max.max(hf);
+            if t < 3.0 {
+                // waviness alone (the table moves over it), before the cut
+                straight_cruise = straight_cruise.max(se.abs());
+            } else if se.abs() > straight {
+                straight = se.abs();
+                t_straight = t + h;
+            }
+        }
+        rows.push([
+            t + h,
+            x * 1e3,
+            xr * 1e3,
+            e * 1e6,
+            i * 1e3,
+            hf * 1e6,
+            se * 1e6,
+        ]);
+        let _ = f_cut;
+    }
+    for (k, name) in [
+        "x_table",
+        "x_ref",
+        "following_error",
+        "i_cmd",
+        "H_film",
+        "straightness_error",
+    ]
+    .iter()
+    .enumerate()
+    {
+        let t = rerun::TimeColumn::new_duration_secs("sim_time", rows.iter().map(|r| r[0]));
+        let cols = rerun::Scalars::new(rows.iter().map(|r| r[k + 1]))
+            .columns_of_unit_batches()
+            .map_err(|e| e.to_string())?;
+        own.send_columns(format!("/demo/{name}"), [t], cols)
+            .map_err(|e| e.to_string())?;
+    }
+    let t = rerun::TimeColumn::new_duration_secs("sim_time", rows.iter().map(|r| r[0]));
+    let cols = rerun::Scalars::new(rows.iter().map(|r| if r[0] >= 3.0 { 500.0 } else { 0.0 }))
+        .columns_of_unit_batches()
+        .map_err(|e| e.to_string())?;
+    own.send_columns("/demo/F_cut", [t], cols)
+        .map_err(|e| e.to_string())?;
+    own.flush_blocking().map_err(|e| e.to_string())?;
+    let final_x = axis.get("x_table")?;
+    valve.finish()?;
+    axis.finish()?;
+    guide.finish()?;
+    let mut s = String::from(
+        "NC positioning move 0.25 m -> 0.30 m at 10 mm/s, 500 N cutting force from t = 3 s\n",
+    );
+    s += &match reached {
+        Some(t) => format!("  positioning time {t:.3} s (within 10 um of target)\n"),
+        None => format!(
+            "  target not reached within 10 um (final x = {:.4} mm)\n",
+            final_x * 1e3
+        ),
+    };
+    s += &format!(
+        "  final position error {:.2} um\n",
+        (target - final_x) * 1e6
+    );
+    if n_cruise > 0 {
+        s += &format!(
+            "  steady following error {:.1} um (cruise, before the cut)\n",
+            e_cruise / n_cruise as f64 * 1e6
+        );
+    }
+    s += &format!(
+        "  film thickness {:.2} .. {:.2} um\n",
+        h_min * 1e6,
+        h_max * 1e6
+    );
+    s += &format!(
+        "  table straightness error over the 5 um guide waviness {:.2} um; peak {:.2} um at t = {t_straight:.3} s after the cut's vertical load step",
+        straight_cruise * 1e6,
+        straight * 1e6
+    );
+    Ok(s)
 }
