@@ -42,7 +42,7 @@ from fmpy.logging import addLoggerProxy
 
 from conftest import KGF_CM2, L_MIN, MA, new_slave
 
-H = 1e-3  # communication step [s]
+from fmi_checks import H  # noqa: E402  (communication step [s])
 
 LOG_CATEGORIES = [
     "logEvents",
@@ -57,6 +57,7 @@ LOG_CATEGORIES = [
 # ---------------------------------------------------------------- logging
 
 
+from fmi_checks import assert_error_logged, assert_refused, first_difference, step_range  # noqa: E402,F401
 from fmi_log import LogRecorder, make_callbacks, restore_print_logger  # noqa: E402
 
 
@@ -123,45 +124,6 @@ def initialise(s, vr, params=None, bools=None, start=0.0):
         s.setBoolean([vr[name]], [value])
     s.enterInitializationMode()
     s.exitInitializationMode()
-
-
-def step_range(s, vr, outs, k_from, k_to, schedule=None):
-    """Steps k_from..k_to-1 (t = k*H); `schedule[k]` = {name: value} set before step k.
-
-    Returns the list of output tuples after each step.
-    """
-    schedule = schedule or {}
-    out_vrs = [vr[n] for n in outs]
-    rows = []
-    for k in range(k_from, k_to):
-        for name, value in schedule.get(k, {}).items():
-            s.setReal([vr[name]], [value])
-        s.doStep(k * H, H, noSetFMUStatePriorToCurrentPoint=fmi2False)
-        rows.append(tuple(s.getReal(out_vrs)))
-    return rows
-
-
-def assert_refused(fn, *args, **kwargs):
-    with pytest.raises(FMICallException) as exc:
-        fn(*args, **kwargs)
-    assert exc.value.status == fmi2Error, f"expected fmi2Error, got {exc.value.status}"
-    return exc.value
-
-
-def assert_error_logged(log, instance, *words):
-    errs = log.errors(instance)
-    assert errs, f"no fmi2Error message logged for '{instance}'; log:\n{log.dump()}"
-    text = " | ".join(e[3] for e in errs)
-    for w in words:
-        assert w in text, f"error message does not mention '{w}': {text!r}"
-    return errs
-
-
-def first_difference(a, b):
-    for i, (ra, rb) in enumerate(zip(a, b)):
-        if ra != rb:
-            return i, ra, rb
-    return None
 
 
 # ---------------------------------------------------------------- 1. FMU state

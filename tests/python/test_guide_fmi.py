@@ -21,9 +21,10 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2Error, fmi2False, fmi2LastSuccessfulTime
 
 from conftest import KGF_CM2, fmu_file
+from fmi_checks import assert_error_logged, assert_refused, first_difference, step_range  # noqa: F401
 from guide_sim import KGF, UM, GuideFMU, LogRecorder, make_callbacks, restore_print_logger
 
-H = 1e-3  # communication step [s]
+from fmi_checks import H  # noqa: E402  (communication step [s])
 
 
 @pytest.fixture(scope="module")
@@ -73,42 +74,6 @@ def initialise(s, vr, params=None, bools=None, start=0.0):
         s.setReal([vr[name]], [value])
     s.enterInitializationMode()
     s.exitInitializationMode()
-
-
-def step_range(s, vr, outs, k_from, k_to, schedule=None):
-    """Steps k_from..k_to-1 (t = k*H); `schedule[k]` = {name: value} set before step k."""
-    schedule = schedule or {}
-    out_vrs = [vr[n] for n in outs]
-    rows = []
-    for k in range(k_from, k_to):
-        for name, value in schedule.get(k, {}).items():
-            s.setReal([vr[name]], [value])
-        s.doStep(k * H, H, noSetFMUStatePriorToCurrentPoint=fmi2False)
-        rows.append(tuple(s.getReal(out_vrs)))
-    return rows
-
-
-def assert_refused(fn, *args, **kwargs):
-    with pytest.raises(FMICallException) as exc:
-        fn(*args, **kwargs)
-    assert exc.value.status == fmi2Error, f"expected fmi2Error, got {exc.value.status}"
-    return exc.value
-
-
-def assert_error_logged(log, instance, *words):
-    errs = log.errors(instance)
-    assert errs, f"no fmi2Error message logged for '{instance}'; log:\n{log.dump()}"
-    text = " | ".join(e[3] for e in errs)
-    for w in words:
-        assert w in text, f"error message does not mention '{w}': {text!r}"
-    return errs
-
-
-def first_difference(a, b):
-    for i, (ra, rb) in enumerate(zip(a, b)):
-        if ra != rb:
-            return i, ra, rb
-    return None
 
 
 # ---------------------------------------------------------------- 10. FMU state
