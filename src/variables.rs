@@ -235,6 +235,17 @@ impl Store {
         self.derivatives.get(vr as usize).copied().flatten()
     }
 
+    /// Rate of input `vr` over the step starting at `t`: the host's derivative
+    /// if it gave one, else (with `extrapolate`) the slope since the previous
+    /// communication point `prev = (t_prev, value_prev)`, else 0 (held).
+    pub fn input_rate(&self, vr: u32, prev: Option<(f64, f64)>, t: f64, extrapolate: bool) -> f64 {
+        match (self.derivative(vr), prev) {
+            (Some(d), _) => d,
+            (None, Some((tp, vp))) if extrapolate && t > tp => (self.real(vr) - vp) / (t - tp),
+            _ => 0.0,
+        }
+    }
+
     pub fn set_derivative(&mut self, vr: u32, d: Option<f64>) {
         if let Some(slot) = self.derivatives.get_mut(vr as usize) {
             *slot = d;
@@ -300,4 +311,28 @@ pub fn interface_token(model: &str, table: &[Var]) -> String {
         b >> 48,
         b & 0xffff_ffff_ffff
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const T: &[Var] = &[Var {
+        name: "u",
+        causality: Causality::Input,
+        ..Var::DEFAULT
+    }];
+
+    #[test]
+    fn input_rate_prefers_the_host_derivative_then_the_slope_then_holds() {
+        let mut s = Store::new(T);
+        s.set_real(0, 3.0);
+        assert_eq!(s.input_rate(0, Some((1.0, 1.0)), 2.0, true), 2.0);
+        assert_eq!(s.input_rate(0, Some((1.0, 1.0)), 2.0, false), 0.0);
+        assert_eq!(s.input_rate(0, None, 2.0, true), 0.0);
+        // after a rewind (t before the previous point) the slope is not used
+        assert_eq!(s.input_rate(0, Some((3.0, 1.0)), 2.0, true), 0.0);
+        s.set_derivative(0, Some(-5.0));
+        assert_eq!(s.input_rate(0, Some((1.0, 1.0)), 2.0, true), -5.0);
+    }
 }

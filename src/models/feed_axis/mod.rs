@@ -144,11 +144,7 @@ impl FeedAxis {
         }
         let vr = FA::x_cmd as u32;
         let x = store.real(vr);
-        let v = match (store.derivative(vr), self.cmd_prev) {
-            (Some(d), _) => d,
-            (None, Some((tp, xp))) if t > tp => (x - xp) / (t - tp),
-            _ => 0.0,
-        };
+        let v = store.input_rate(vr, self.cmd_prev, t, true);
         Sample { x, v, a: 0.0 }
     }
 }

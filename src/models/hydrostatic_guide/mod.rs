@@ -175,7 +175,6 @@ impl HydrostaticGuide {
     pub fn steady_state(p: &GuideParams, u: &Inputs) -> State {
         let mut x = State::zeros();
         x[0] = if p.closed_loop { u.z_ref } else { u.w_guide };
-        let ode = GuideOde { p, u: *u };
         let pinc = GuideParams {
             compressible: false,
             ..*p
@@ -201,7 +200,6 @@ impl HydrostaticGuide {
             x[0] += d[0].clamp(-20e-6, 20e-6);
             x[2] += d[1].clamp(-0.2e-3, 0.2e-3);
         }
-        let _ = ode;
         let (p2, p2b, p3, _) = pressures(&pinc, u, &x, u.t0);
         x[4] = p2;
         x[5] = p2b;
@@ -249,15 +247,7 @@ impl Model for HydrostaticGuide {
     ) -> Result<(), String> {
         let mut u = Inputs::from_store(store);
         u.t0 = t;
-        u.w_rate = match store.derivative(G::w_guide as u32) {
-            Some(d) => d,
-            None => match self.w_prev {
-                Some((tp, wp)) if self.params.extrapolate_w && t > tp => {
-                    (u.w_guide - wp) / (t - tp)
-                }
-                _ => 0.0,
-            },
-        };
+        u.w_rate = store.input_rate(G::w_guide as u32, self.w_prev, t, self.params.extrapolate_w);
         self.w_prev = Some((t, u.w_guide));
         let opts = self.options();
         let ode = GuideOde { p: &self.params, u };

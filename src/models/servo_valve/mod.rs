@@ -15,7 +15,7 @@ pub mod variables;
 use crate::model::{Event, Model};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
 use crate::units::P_ATM;
-use crate::variables::{Store, Value};
+use crate::variables::Store;
 use nalgebra::SVector;
 use params::ValveParams;
 use serde::{Deserialize, Serialize};
@@ -180,10 +180,6 @@ impl Model for ServoValve {
     const STOP_TIME: f64 = 1.0;
     const STEP_SIZE: f64 = 1e-3;
     const DOC_HTML: &'static str = include_str!("doc.html");
-
-    fn check(_store: &Store, _vr: u32, _value: &Value) -> Result<(), String> {
-        Ok(())
-    }
 
     fn initialize(store: &Store, start_time: f64) -> Result<Self, String> {
         let params = ValveParams::from_store(store);
