@@ -269,37 +269,46 @@ fn valve_sweep(out: &mut Output) -> Result<String, String> {
             .into(),
     ]));
     let rec = out.viewer_stream("ServoValve", Some(bp))?;
-    bode_charts(
-        &rec,
-        &pts,
-        &|f| theory(f).1,
-        Some(&|f| theory(f).0),
-        (1.0, 1000.0),
-        (-30.0, 10.0),
-        (-270.0, 0.0),
-    )?;
+    let full = |f| theory(f).1;
+    let simple = |f| theory(f).0;
+    let spec = Bode {
+        root: "",
+        full: ("theory (24)·(41), with the flapper", &full),
+        simple: Some(("theory (43), flapper statics only", &simple)),
+        freq: (1.0, 1000.0),
+        gain: (-30.0, 10.0),
+        phase: (-270.0, 0.0),
+    };
+    bode_charts(&rec, &pts, &spec)?;
     rec.flush_blocking().map_err(|e| e.to_string())?;
-    let f3 = pts
-        .iter()
-        .find(|(_, g)| g.abs() < std::f64::consts::FRAC_1_SQRT_2)
-        .map(|(f, _)| *f);
-    Ok(format!(
-        "measured −3 dB between sweep points below {:?} Hz (friction off)",
-        f3
-    ))
+    Ok(
+        match pts
+            .iter()
+            .position(|(_, g)| g.abs() < std::f64::consts::FRAC_1_SQRT_2)
+        {
+            Some(k) if k > 0 => format!(
+                "spool/current falls below −3 dB between {} and {} Hz (friction off)",
+                pts[k - 1].0,
+                pts[k].0
+            ),
+            _ => "no −3 dB crossing inside the sweep".to_string(),
+        },
+    )
+}
+
+/// What a Bode chart shows: under `root`, theory curves and measured points.
+struct Bode<'a> {
+    root: &'a str,
+    full: (&'a str, &'a dyn Fn(f64) -> C),
+    simple: Option<(&'a str, &'a dyn Fn(f64) -> C)>,
+    freq: (f64, f64),
+    gain: (f64, f64),
+    phase: (f64, f64),
 }
 
 /// Log measured points and theory curves as gain and phase charts.
-#[allow(clippy::too_many_arguments)]
-fn bode_charts(
-    rec: &rerun::RecordingStream,
-    pts: &[(f64, C)],
-    full: &dyn Fn(f64) -> C,
-    simple: Option<&dyn Fn(f64) -> C>,
-    fr: (f64, f64),
-    gain: (f64, f64),
-    phase: (f64, f64),
-) -> Result<(), String> {
+fn bode_charts(rec: &rerun::RecordingStream, pts: &[(f64, C)], b: &Bode) -> Result<(), String> {
+    let (fr, gain, phase) = (b.freq, b.gain, b.phase);
     let decades: Vec<f64> = (fr.0.log10().round() as i32..=fr.1.log10().round() as i32)
         .map(|e| 10f64.powi(e))
         .collect();
@@ -324,13 +333,10 @@ fn bode_charts(
         }
         v
     };
-    for (root, ph, (lo, hi), step) in [
-        ("/bode/gain", false, gain, 10.0),
-        ("/bode/phase", true, phase, 45.0),
-    ] {
+    for (sub, ph, (lo, hi), step) in [("gain", false, gain, 10.0), ("phase", true, phase, 45.0)] {
         let chart = Chart {
             rec,
-            root: root.into(),
+            root: format!("{}/bode/{sub}", b.root),
             x: (fr.0.log10(), 60.0, true),
             y: (lo, if ph { 0.5 } else { 3.0 }),
         };
@@ -345,9 +351,9 @@ fn bode_charts(
             .collect();
         let yt: Vec<(f64, &str)> = yl.iter().map(|(v, s)| (*v, s.as_str())).collect();
         chart.axes(&xt, &yt, "frequency", if ph { "phase" } else { "gain" })?;
-        chart.line("theory (full)", &curve(full, ph), BLUE)?;
-        if let Some(s) = simple {
-            chart.line("theory (simplified)", &curve(s, ph), ORANGE)?;
+        chart.line(b.full.0, &curve(b.full.1, ph), BLUE)?;
+        if let Some((name, g)) = b.simple {
+            chart.line(name, &curve(g, ph), ORANGE)?;
         }
         let mut prev = 0.0f64;
         let meas: Vec<(f64, f64)> = pts
@@ -505,11 +511,15 @@ fn guide_bode(out: &mut Output) -> Result<String, String> {
         ("/G1", &p1, &g1 as &dyn Fn(f64) -> C, (0.0, 40.0)),
         ("/G2", &p2, &g2, (-140.0, -100.0)),
     ] {
-        let prefixed = PrefixedRec {
-            rec: &rec,
-            prefix: root,
+        let spec = Bode {
+            root,
+            full: ("theory (paper, self-consistent)", g),
+            simple: None,
+            freq: (0.1, 100.0),
+            gain,
+            phase: (-180.0, 0.0),
         };
-        prefixed.bode(pts, g, gain)?;
+        bode_charts(&rec, pts, &spec)?;
     }
     rec.flush_blocking().map_err(|e| e.to_string())?;
     let worst = p1
@@ -518,56 +528,6 @@ fn guide_bode(out: &mut Output) -> Result<String, String> {
         .chain(p2.iter().map(|(f, m)| (m.db() - g2(*f).db()).abs()))
         .fold(0.0, f64::max);
     Ok(format!("largest gain error against G1/G2: {worst:.2} dB"))
-}
-
-struct PrefixedRec<'a> {
-    rec: &'a rerun::RecordingStream,
-    prefix: &'a str,
-}
-
-impl PrefixedRec<'_> {
-    fn bode(&self, pts: &[(f64, C)], g: &dyn Fn(f64) -> C, gain: (f64, f64)) -> Result<(), String> {
-        // bode_charts logs under /bode; wrap with a child stream path by logging to prefix via a scoped chart
-        let decades = [0.1, 1.0, 10.0, 100.0];
-        let xl = ["0.1 Hz", "1 Hz", "10 Hz", "100 Hz"];
-        let xt: Vec<(f64, &str)> = decades.iter().copied().zip(xl).collect();
-        for (sub, ph, (lo, hi), step) in [
-            ("gain", false, gain, 10.0),
-            ("phase", true, (-180.0, 0.0), 45.0),
-        ] {
-            let chart = Chart {
-                rec: self.rec,
-                root: format!("{}/bode/{sub}", self.prefix),
-                x: (-1.0, 60.0, true),
-                y: (lo, if ph { 0.5 } else { 3.0 }),
-            };
-            let n = ((hi - lo) / step).round() as i32;
-            let yl: Vec<(f64, String)> = (0..=n)
-                .map(|k| {
-                    (
-                        lo + step * k as f64,
-                        format!("{}{}", lo + step * k as f64, if ph { "°" } else { " dB" }),
-                    )
-                })
-                .collect();
-            let yt: Vec<(f64, &str)> = yl.iter().map(|(v, s)| (*v, s.as_str())).collect();
-            chart.axes(&xt, &yt, "frequency", sub)?;
-            let curve: Vec<(f64, f64)> = (0..=200)
-                .map(|k| {
-                    let f = 0.1 * 1000f64.powf(k as f64 / 200.0);
-                    let z = g(f);
-                    (f, if ph { z.arg_deg() } else { z.db() })
-                })
-                .collect();
-            chart.line("theory (paper, self-consistent)", &curve, BLUE)?;
-            let meas: Vec<(f64, f64)> = pts
-                .iter()
-                .map(|(f, z)| (*f, if ph { z.arg_deg() } else { z.db() }))
-                .collect();
-            chart.points("FMU measured", &meas, RED)?;
-        }
-        Ok(())
-    }
 }
 
 /// The coupled NC axis: the valve feeds the axis cylinder, the axis hands its
