@@ -131,6 +131,16 @@ fn current_to_spool_matches_eq_43_and_the_100_hz_break() {
     let b = j.fixed_view::<4, 1>(0, 4).into_owned();
     let dx = sub.lu().solve(&(-b)).expect("regular");
     within(dx[2], dc_theory, 0.02, "DC gain Δy/Δi (eq. 43)");
+    // the calculated parameters the FMU exposes carry the same theory
+    let lin = hydroservo::models::servo_valve::linear_theory(&p, u.ps);
+    within(lin[4], dc_theory, 1e-9, "lin_gain_y_per_i");
+    within(lin[2], p.a_face * u.ps / p.y0, 1e-12, "lin_spool_k");
+    within(
+        lin[0],
+        (-j[(1, 0)]).sqrt() / (2.0 * PI),
+        0.02,
+        "lin_flapper_fn",
+    );
     // full linear model frequency response, −3 dB of y/i
     let resp = |f: f64| {
         let w = 2.0 * PI * f;

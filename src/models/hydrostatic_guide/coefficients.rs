@@ -50,7 +50,7 @@ impl OperatingPoint {
 }
 
 /// The linear coefficients, SI.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Coefficients {
     pub c1: f64,
     pub c2: f64,

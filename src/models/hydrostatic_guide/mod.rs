@@ -159,6 +159,8 @@ pub struct HydrostaticGuide {
     flags: EventFlags,
     /// Last communication point and w_guide there, for input extrapolation.
     w_prev: Option<(f64, f64)>,
+    /// Linear theory at the calibrated operating point (calculated parameters).
+    theory: coefficients::Coefficients,
 }
 
 impl HydrostaticGuide {
@@ -235,6 +237,10 @@ impl Model for HydrostaticGuide {
             solver: Rodas4::new(),
             flags: EventFlags::default(),
             w_prev: None,
+            theory: coefficients::coefficients(
+                &params,
+                &coefficients::OperatingPoint::model(&params),
+            ),
         })
     }
 
@@ -277,7 +283,7 @@ impl Model for HydrostaticGuide {
         set(G::spool_preload, p.preload);
         set(G::alpha_3, p.alpha3);
         set(G::kappa, p.kappa);
-        let lin = coefficients::coefficients(p, &coefficients::OperatingPoint::model(p));
+        let lin = self.theory;
         set(G::lin_K1, lin.k1);
         set(G::lin_T1, lin.t1);
         set(G::lin_A, lin.a);

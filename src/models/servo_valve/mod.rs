@@ -140,6 +140,8 @@ pub struct ServoValve {
     solver: Rodas4,
     t0: f64,
     flags: EventFlags,
+    /// Linear theory at the initial supply (calculated parameters, fixed).
+    theory: [f64; 5],
 }
 
 impl ServoValve {
@@ -194,6 +196,7 @@ impl Model for ServoValve {
             solver: Rodas4::new(),
             t0: start_time,
             flags: EventFlags::default(),
+            theory: linear_theory(&params, u.ps),
         })
     }
 
@@ -245,7 +248,7 @@ impl Model for ServoValve {
         set(V::F_pole_2, forces.f2);
         set(V::i_magnetic, x[4]);
         set(V::F_friction, pilot::friction_force(p, u.ps, u.pt, x[3]));
-        let lin = linear_theory(p, u.ps);
+        let lin = self.theory;
         set(V::lin_flapper_fn, lin[0]);
         set(V::lin_flapper_zeta, lin[1]);
         set(V::lin_spool_k, lin[2]);
