@@ -48,7 +48,9 @@ def test_rust_demo_and_fmpy_master_give_the_same_trajectory(fmpy_1ms, tmp_path):
     assert np.allclose(t, fmpy_1ms["t"], atol=1e-9)
     dx = np.abs(x - fmpy_1ms["x_table"]).max()
     assert dx < 0.01 * STROKE, f"max |x_rust - x_fmpy| = {dx * 1e3:.4f} mm"
-    # both engines call the same FMUs in the same order: they agree far inside that
+    # both engines call the same FMUs in the same order; what differs is only how the
+    # host forms the communication points (k*h here, t += h in the Rust host), which
+    # moves the valve's internal dither phase by round-off: a few nm at most
     assert dx < 1e-6, dx
 
 
