@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FeedAxis" guid="{fa105963-ee84-2a1d-0907-f5a853b6e124}" description="Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FeedAxis" guid="{61dee7bd-e4a3-a417-cc57-0b5bc06bd1a4}" description="Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FeedAxis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -234,75 +234,81 @@
       <Real min="-2" max="2" start="0.3"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="lin_f_h" valueReference="38" description="Hydraulic natural frequency at x0: sqrt(beta*(A_A^2/V_A + A_B^2/V_B)/M)/(2 pi) (= sqrt(4 beta A^2/(V_t M))/(2 pi) at mid-stroke, symmetric)" causality="calculatedParameter" variability="fixed">
-      <Real unit="Hz"/>
+    <ScalarVariable name="F_cut_step" valueReference="38" description="Built-in cut: this force is added to the input F_cut from t_cut_step on (for hosts without a signal source, e.g. an SSP run); 0 = off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kgf" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="lin_zeta_h" valueReference="39" description="Damping ratio of the hydraulic mode at x0 from leakage and film friction (valve blocked); an ideal-valve P loop is stable for K_v &lt; 2 zeta omega_h" causality="calculatedParameter" variability="fixed">
-      <Real/>
+    <ScalarVariable name="t_cut_step" valueReference="39" description="Time at which F_cut_step starts (a step inside a communication step is integrated exactly)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="i_cmd" valueReference="40" description="Valve current command (to the ServoValve&apos;s i_diff), saturated at +-i_max" causality="output" variability="continuous">
-      <Real unit="A" displayUnit="mA"/>
+    <ScalarVariable name="lin_f_h" valueReference="40" description="Hydraulic natural frequency at x0: sqrt(beta*(A_A^2/V_A + A_B^2/V_B)/M)/(2 pi) (= sqrt(4 beta A^2/(V_t M))/(2 pi) at mid-stroke, symmetric)" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="p_A" valueReference="41" description="Chamber A pressure (gauge, not below absolute vacuum; to the valve&apos;s p_A)" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    <ScalarVariable name="lin_zeta_h" valueReference="41" description="Damping ratio of the hydraulic mode at x0 from leakage and film friction (valve blocked); an ideal-valve P loop is stable for K_v &lt; 2 zeta omega_h" causality="calculatedParameter" variability="fixed">
+      <Real/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="p_B" valueReference="42" description="Chamber B pressure (gauge, not below absolute vacuum; to the valve&apos;s p_B)" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    <ScalarVariable name="i_cmd" valueReference="42" description="Valve current command (to the ServoValve&apos;s i_diff), saturated at +-i_max" causality="output" variability="continuous">
+      <Real unit="A" displayUnit="mA"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="x_table" valueReference="43" description="Table (piston) position from the A-end" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="p_A" valueReference="43" description="Chamber A pressure (gauge, not below absolute vacuum; to the valve&apos;s p_A)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="v_table" valueReference="44" description="Table velocity" causality="output" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s"/>
+    <ScalarVariable name="p_B" valueReference="44" description="Chamber B pressure (gauge, not below absolute vacuum; to the valve&apos;s p_B)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="following_error" valueReference="45" description="Following error x_ref - x_table" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="x_ref" valueReference="46" description="Position reference: the trapezoidal move or x_cmd" causality="output" variability="continuous">
+    <ScalarVariable name="x_table" valueReference="45" description="Table (piston) position from the A-end" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="v_ref" valueReference="47" description="Reference velocity: of the trapezoidal move, or the rate of x_cmd" causality="output" variability="continuous">
+    <!-- index 47 -->
+    <ScalarVariable name="v_table" valueReference="46" description="Table velocity" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="following_error" valueReference="47" description="Following error x_ref - x_table" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="F_normal" valueReference="48" description="Vertical load handed to the guide: M*g + F_normal_extra + cut_normal_ratio*F_cut" causality="output" variability="continuous">
-      <Real unit="N" displayUnit="kgf"/>
+    <ScalarVariable name="x_ref" valueReference="48" description="Position reference: the trapezoidal move or x_cmd" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="F_friction" valueReference="49" description="Friction on the table, opposing v: guide film shear plus Coulomb/Stribeck" causality="output" variability="continuous">
-      <Real unit="N" displayUnit="kgf"/>
+    <ScalarVariable name="v_ref" valueReference="49" description="Reference velocity: of the trapezoidal move, or the rate of x_cmd" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="F_stop" valueReference="50" description="End-stop contact force on the piston (positive pushes towards +x; 0 off the stops)" causality="output" variability="continuous">
+    <ScalarVariable name="F_normal" valueReference="50" description="Vertical load handed to the guide: M*g + F_normal_extra + cut_normal_ratio*(F_cut + the built-in F_cut_step once on)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="F_friction" valueReference="51" description="Friction on the table, opposing v: guide film shear plus Coulomb/Stribeck" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="F_stop" valueReference="52" description="End-stop contact force on the piston (positive pushes towards +x; 0 off the stops)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="41" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="42" dependencies="" dependenciesKind=""/>
-      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="44" dependencies="" dependenciesKind=""/>
       <Unknown index="45" dependencies="" dependenciesKind=""/>
-      <Unknown index="46" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="47" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="46" dependencies="" dependenciesKind=""/>
+      <Unknown index="47" dependencies="" dependenciesKind=""/>
       <Unknown index="48" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="49" dependencies="4" dependenciesKind="dependent"/>
-      <Unknown index="50" dependencies="" dependenciesKind=""/>
-      <Unknown index="51" dependencies="" dependenciesKind=""/>
+      <Unknown index="49" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="52" dependencies="" dependenciesKind=""/>
+      <Unknown index="53" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
       <Unknown index="43"/>
@@ -314,6 +320,8 @@
       <Unknown index="49"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

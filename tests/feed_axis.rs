@@ -415,3 +415,59 @@ fn guide_load_sign_convention_and_fmu_state() {
     let err = bad.exit_initialization_mode().unwrap_err();
     assert!(err.message.contains("x0"), "{}", err.message);
 }
+
+/// The built-in cut (F_cut_step from t_cut_step) equals the same force set on
+/// the input at that instant, and a switch inside a communication step is
+/// integrated exactly: a 10 ms step across t_cut gives what 1 ms steps give.
+#[test]
+fn built_in_cut_switches_exactly_at_its_time() {
+    #[derive(PartialEq, Clone, Copy)]
+    enum Cut {
+        Off,
+        Input,
+        BuiltIn,
+    }
+    let (f, t_cut) = (500.0, 0.0505);
+    let run = |h: f64, cut: Cut| {
+        let mut s = started(|s| {
+            set(s, FA::K_v, 0.0);
+            if cut == Cut::BuiltIn {
+                set(s, FA::F_cut_step, f);
+                set(s, FA::t_cut_step, t_cut);
+            }
+        });
+        let mut ev = Vec::new();
+        for k in 0..(0.2 / h).round() as usize {
+            let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
+            if cut == Cut::Input && t0 < t_cut && t_cut < t1 {
+                // the input variant splits the step at t_cut and sets the force there
+                step(&mut s, t_cut - t0, &mut ev);
+                set(&mut s, FA::F_cut, f);
+                step(&mut s, t1 - t_cut, &mut ev);
+            } else {
+                let dt = t1 - s.time();
+                step(&mut s, dt, &mut ev);
+            }
+        }
+        (get(&mut s, FA::x_table), get(&mut s, FA::F_normal))
+    };
+    let (x_off, fn_off) = run(1e-3, Cut::Off);
+    let (x_in, fn_in) = run(1e-3, Cut::Input);
+    // the cut pushes the blocked (K_v = 0) table back on the oil spring
+    let moved = x_off - x_in;
+    assert!(
+        moved > 1e-7,
+        "the cut must push the table towards -x: {moved}"
+    );
+    for h in [1e-3, 10e-3] {
+        let (x, fnorm) = run(h, Cut::BuiltIn);
+        assert!(
+            (x - x_in).abs() < 1e-3 * moved,
+            "h = {h}: built-in cut x = {x} vs input cut {x_in} (moved {moved})"
+        );
+        assert!((fnorm - fn_in).abs() < 1e-9, "F_normal {fnorm} vs {fn_in}");
+    }
+    // the guide sees the cut's vertical share
+    let ratio = get(&mut started(|_| {}), FA::cut_normal_ratio);
+    assert!((fn_in - fn_off - ratio * f).abs() < 1e-9);
+}

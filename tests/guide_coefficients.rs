@@ -142,3 +142,67 @@ fn model_linearisation_matches_the_self_consistent_theory() {
         th.k1, th.t1, th.a, th.b, th.c
     );
 }
+
+/// The built-in waviness looked up at x_table is the same guide surface as a
+/// host-supplied w_guide: moving the pad at constant speed over
+/// a·sin(2πx/λ) gives the film a host gets by feeding w_guide with its exact
+/// derivative, within the integrator tolerance.
+#[test]
+fn built_in_waviness_equals_the_host_supplied_surface() {
+    use hydroservo::simulation::Simulation;
+    type Sim = Simulation<HydrostaticGuide>;
+    let (a, lambda, v) = (5e-6, 0.02, 0.05);
+    let start = |builtin: bool| {
+        let mut s = Sim::new();
+        if builtin {
+            s.set_real(
+                &[G::waviness_amplitude as u32, G::waviness_wavelength as u32],
+                &[a, lambda],
+            )
+            .unwrap();
+        }
+        s.setup_experiment(None, 0.0, None).unwrap();
+        s.enter_initialization_mode().unwrap();
+        s.exit_initialization_mode().unwrap();
+        s
+    };
+    let (mut b, mut w) = (start(true), start(false));
+    let h = 1e-3;
+    let mut worst: f64 = 0.0;
+    let mut swing: (f64, f64) = (f64::MAX, f64::MIN);
+    for k in 0..600 {
+        let t = k as f64 * h;
+        let x = v * t;
+        let k_x = 2.0 * std::f64::consts::PI / lambda;
+        b.set_real(&[G::x_table as u32], &[x]).unwrap();
+        b.set_real_input_derivatives(&[G::x_table as u32], &[1], &[v])
+            .unwrap();
+        w.set_real(&[G::w_guide as u32], &[a * (k_x * x).sin()])
+            .unwrap();
+        w.set_real_input_derivatives(&[G::w_guide as u32], &[1], &[a * k_x * v * (k_x * x).cos()])
+            .unwrap();
+        b.do_step(t, h).unwrap();
+        w.do_step(t, h).unwrap();
+        let hb = b
+            .get_real(&[G::H_film as u32, G::w_surface as u32])
+            .unwrap();
+        let hw = w
+            .get_real(&[G::H_film as u32, G::w_surface as u32])
+            .unwrap();
+        worst = worst.max((hb[0] - hw[0]).abs());
+        swing = (swing.0.min(hb[0]), swing.1.max(hb[0]));
+        assert!(
+            (hb[1] - hw[1]).abs() < 1e-12,
+            "w_surface {} vs {}",
+            hb[1],
+            hw[1]
+        );
+    }
+    // the film swings with the waviness (2.5 Hz, inside the loop's band it is
+    // mostly absorbed by the table following the straight surface: H ≈ H0 − w)
+    assert!(swing.1 - swing.0 > 0.5 * 2.0 * a, "film swing {:?}", swing);
+    assert!(
+        worst < 1e-3 * a,
+        "built-in vs host film differ by {worst} m"
+    );
+}

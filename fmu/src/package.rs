@@ -59,23 +59,13 @@ fn find_header(dir: &Path) -> Option<PathBuf> {
     best.map(|(_, p)| p)
 }
 
-fn zip_fmu(out: &Path, entry: &ModelEntry, so: &[u8]) -> Result<(), String> {
+/// Write a zip archive of (name, bytes) entries; `.so` files executable.
+fn write_zip(out: &Path, files: Vec<(String, Vec<u8>)>) -> Result<(), String> {
     let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let files: Vec<(String, Vec<u8>)> = vec![
-        (
-            "modelDescription.xml".into(),
-            (entry.model_description)().into_bytes(),
-        ),
-        (format!("binaries/linux64/{}.so", entry.name), so.to_vec()),
-        (
-            "documentation/index.html".into(),
-            index_html(entry).into_bytes(),
-        ),
-    ];
     for (name, data) in files {
         let o = if name.ends_with(".so") {
             opts.unix_permissions(0o755)
@@ -88,6 +78,39 @@ fn zip_fmu(out: &Path, entry: &ModelEntry, so: &[u8]) -> Result<(), String> {
     }
     zip.finish().map_err(|e| e.to_string())?;
     Ok(())
+}
+
+fn zip_fmu(out: &Path, entry: &ModelEntry, so: &[u8]) -> Result<(), String> {
+    write_zip(
+        out,
+        vec![
+            (
+                "modelDescription.xml".into(),
+                (entry.model_description)().into_bytes(),
+            ),
+            (format!("binaries/linux64/{}.so", entry.name), so.to_vec()),
+            (
+                "documentation/index.html".into(),
+                index_html(entry).into_bytes(),
+            ),
+        ],
+    )
+}
+
+/// The coupled NC axis as an SSP archive: `fmu/ssp/SystemStructure.ssd` and
+/// the FMUs it names under `resources/`.
+fn zip_ssp(root: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+    let ssd_path = root.join("fmu").join("ssp").join("SystemStructure.ssd");
+    let ssd = std::fs::read(&ssd_path).map_err(|e| format!("{}: {e}", ssd_path.display()))?;
+    let mut files = vec![("SystemStructure.ssd".to_string(), ssd)];
+    for entry in models() {
+        let fmu = out_dir.join(format!("{}.fmu", entry.name));
+        let data = std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+        files.push((format!("resources/{}.fmu", entry.name), data));
+    }
+    let out = out_dir.join("NCAxis.ssp");
+    write_zip(&out, files)?;
+    Ok(out)
 }
 
 /// Package every model; returns the written `.fmu` paths.
@@ -117,5 +140,6 @@ pub fn package_all(write_xml: bool) -> Result<Vec<PathBuf>, String> {
         }
         written.push(fmu);
     }
+    written.push(zip_ssp(&root, &out_dir)?);
     Ok(written)
 }

@@ -156,7 +156,7 @@ pub fn valve(v: &dyn Fn(&str) -> f64) -> Scene {
 /// the standard straight surface, the spool valve and the flows.
 pub fn guide(v: &dyn Fn(&str) -> f64) -> Scene {
     let k = 2e5; // ×200, m → mm
-    let (w, hf, z) = (v("w_guide"), v("H_film"), v("z_ref"));
+    let (w, hf, z) = (v("w_surface"), v("H_film"), v("z_ref"));
     let p30 = v("P30").max(1.0);
     let guide_y = w * k;
     let table_bottom = guide_y + hf * k;

@@ -534,6 +534,15 @@ fn guide_bode(out: &mut Output) -> Result<String, String> {
 /// vertical load to the guide, the guide sees a waviness looked up at the
 /// table position. Fixed-step Gauss-Seidel master at 1 ms; each FMU records
 /// itself (its own recording in the merged file); the viewer adds an overview.
+/// The demo's dither [A], table mass [kg] (FeedAxis default), cut (force [N],
+/// from time [s]) and waviness (amplitude, wavelength [m]): as in NCAxis.ssp.
+const DEMO_DITHER: f64 = 3e-3;
+const DEMO_TABLE_MASS: f64 = 200.0;
+const DEMO_CUT: (f64, f64) = (500.0, 3.0);
+const DEMO_WAVINESS: (f64, f64) = (5e-6, 0.02);
+/// Standard gravity [m/s²].
+const G0: f64 = 9.806_65;
+
 fn demo(out: &mut Output) -> Result<String, String> {
     let (valve_fmu, axis_fmu, guide_fmu) = (
         Fmu::load("ServoValve")?,
@@ -541,14 +550,21 @@ fn demo(out: &mut Output) -> Result<String, String> {
         Fmu::load("HydrostaticGuide")?,
     );
     let rec = |out: &mut Output, name: &str| vec![("rerun_recording", Param::Str(out.part(name)))];
+    // the coupling and parameters of fmu/ssp/SystemStructure.ssd (NCAxis.ssp), which
+    // the fmpy and libcosim runs load; tests/python/test_nc_axis_cosim.py checks all three agree
     let mut vp = rec(out, "valve");
-    vp.push(("dither_amplitude", Param::Real(3e-3)));
+    vp.push(("dither_amplitude", Param::Real(DEMO_DITHER)));
+    let mut ap = rec(out, "axis");
+    // the guide's pad is sized for its own table weight: hand it only the extra load
+    ap.push(("F_normal_extra", Param::Real(-DEMO_TABLE_MASS * G0)));
+    ap.push(("F_cut_step", Param::Real(DEMO_CUT.0)));
+    ap.push(("t_cut_step", Param::Real(DEMO_CUT.1)));
+    let mut gp = rec(out, "guide");
+    gp.push(("waviness_amplitude", Param::Real(DEMO_WAVINESS.0)));
+    gp.push(("waviness_wavelength", Param::Real(DEMO_WAVINESS.1)));
     let mut valve = valve_fmu.start("valve", &vp, 10.0)?;
-    let mut axis = axis_fmu.start("axis", &rec(out, "axis"), 10.0)?;
-    let mut guide = guide_fmu.start("guide", &rec(out, "guide"), 10.0)?;
-    // the pad is sized for the table weight it carries at the operating point;
-    // the axis hands it the change of its vertical load (cutting force share)
-    let w0 = axis.get("F_normal")?;
+    let mut axis = axis_fmu.start("axis", &ap, 10.0)?;
+    let mut guide = guide_fmu.start("guide", &gp, 10.0)?;
     let bp = Blueprint::new(
         Grid::new([
             TimeSeriesView::new("position [mm]")
@@ -579,9 +595,9 @@ fn demo(out: &mut Output) -> Result<String, String> {
     let (mut e_cruise, mut n_cruise) = (0.0, 0);
     let (mut h_min, mut h_max, mut straight): (f64, f64, f64) = (f64::MAX, f64::MIN, 0.0);
     let mut rows: Vec<[f64; 7]> = Vec::with_capacity(n);
-    let mut reached = None;
     let mut t_straight = 0.0;
     let mut straight_cruise: f64 = 0.0;
+    let mut x_max = f64::MIN;
     let target = axis.get("x_target")?;
     for k in 0..n {
         let t = k as f64 * h;
@@ -593,13 +609,13 @@ fn demo(out: &mut Output) -> Result<String, String> {
         let (qa, qb) = (valve.get("Q_A")?, valve.get("Q_B")?);
         axis.set("Q_A", qa)?;
         axis.set("Q_B", qb)?;
-        let f_cut = if t >= 3.0 { 500.0 } else { 0.0 };
-        axis.set("F_cut", f_cut)?;
+        let f_cut = if t >= DEMO_CUT.1 { DEMO_CUT.0 } else { 0.0 };
         axis.step(h)?;
         let x = axis.get("x_table")?;
-        // extra vertical load on the guide; waviness 5 um at a 20 mm pitch along the stroke
-        guide.set("F_ext", axis.get("F_normal")? - w0)?;
-        guide.set("w_guide", 5e-6 * (2.0 * PI * x / 0.02).sin())?;
+        x_max = x_max.max(x);
+        // extra vertical load on the guide; it looks its waviness up at x_table
+        guide.set("F_ext", axis.get("F_normal")?)?;
+        guide.set("x_table", x)?;
         guide.step(h)?;
         let (e, v_ref, xr) = (
             axis.get("following_error")?,
@@ -610,9 +626,6 @@ fn demo(out: &mut Output) -> Result<String, String> {
         if (v_ref - axis.get("feed_rate")?).abs() < 1e-9 && f_cut == 0.0 {
             e_cruise += e;
             n_cruise += 1;
-        }
-        if reached.is_none() && (x - target).abs() < 10e-6 && (xr - target).abs() < 1e-12 {
-            reached = Some(t + h);
         }
         if t > 0.5 {
             h_min = h_min.min(hf);
@@ -655,7 +668,11 @@ fn demo(out: &mut Output) -> Result<String, String> {
             .map_err(|e| e.to_string())?;
     }
     let t = rerun::TimeColumn::new_duration_secs("sim_time", rows.iter().map(|r| r[0]));
-    let cols = rerun::Scalars::new(rows.iter().map(|r| if r[0] >= 3.0 { 500.0 } else { 0.0 }))
+    let cols =
+        rerun::Scalars::new(
+            rows.iter()
+                .map(|r| if r[0] >= DEMO_CUT.1 { DEMO_CUT.0 } else { 0.0 }),
+        )
         .columns_of_unit_batches()
         .map_err(|e| e.to_string())?;
     own.send_columns("/demo/F_cut", [t], cols)
@@ -668,15 +685,20 @@ fn demo(out: &mut Output) -> Result<String, String> {
     let mut s = String::from(
         "NC positioning move 0.25 m -> 0.30 m at 10 mm/s, 500 N cutting force from t = 3 s\n",
     );
-    s += &match reached {
-        Some(t) => format!("  positioning time {t:.3} s (within 10 um of target)\n"),
-        None => format!(
-            "  target not reached within 10 um (final x = {:.4} mm)\n",
-            final_x * 1e3
-        ),
-    };
+    // positioning time: from the move's start until the table stays within 10 um
+    // of where it comes to rest (under the cut that is short of the target: the
+    // P loop needs a following error to hold the cutting force against leakage)
+    let settled = rows
+        .iter()
+        .rposition(|r| (r[1] * 1e-3 - final_x).abs() > 10e-6)
+        .map_or(0.0, |k| rows[k][0]);
     s += &format!(
-        "  final position error {:.2} um\n",
+        "  positioning time {settled:.3} s (stays within 10 um of its rest position {:.4} mm)\n",
+        final_x * 1e3
+    );
+    s += &format!(
+        "  overshoot {:.2} um; final position error {:.2} um\n",
+        (x_max - target).max(0.0) * 1e6,
         (target - final_x) * 1e6
     );
     if n_cruise > 0 {

@@ -202,10 +202,11 @@ impl Model for FeedAxis {
         s
     }
 
-    fn initialize(store: &Store, _start_time: f64) -> Result<Self, String> {
+    fn initialize(store: &Store, start_time: f64) -> Result<Self, String> {
         let params = AxisParams::from_store(store);
         params.validate()?;
-        let u = Inputs::from_store(store);
+        let mut u = Inputs::from_store(store);
+        u.f_cut = params.cut_force(u.f_cut, start_time);
         let x = Self::initial_state(&params, &u);
         let mut arr = [0.0; N];
         arr.copy_from_slice(x.as_slice());
@@ -233,14 +234,22 @@ impl Model for FeedAxis {
         h: f64,
         events: &mut Vec<Event>,
     ) -> Result<(), String> {
-        let u = Inputs::from_store(store);
+        let mut u = Inputs::from_store(store);
         self.cmd_prev = Some((t, u.x_cmd));
+        let f_input = u.f_cut;
         let opts = self.options();
-        let ode = AxisOde { p: &self.params, u };
         let mut x = self.state();
-        self.solver
-            .integrate(&ode, &opts, t, t + h, &mut x)
-            .map_err(|e| e.to_string())?;
+        // the built-in cut switches exactly at t_cut_step, also inside a step
+        let mut t0 = t;
+        let switch = self.params.cut_switch_within(t, t + h);
+        for t1 in switch.into_iter().chain([t + h]) {
+            u.f_cut = self.params.cut_force(f_input, t0);
+            let ode = AxisOde { p: &self.params, u };
+            self.solver
+                .integrate(&ode, &opts, t0, t1, &mut x)
+                .map_err(|e| e.to_string())?;
+            t0 = t1;
+        }
         self.x.copy_from_slice(x.as_slice());
         self.report_events(store, t + h, events);
         Ok(())
@@ -268,7 +277,7 @@ impl Model for FeedAxis {
         set(FA::v_ref, r.v);
         set(
             FA::F_normal,
-            p.mass * G0 + p.f_normal_extra + p.cut_normal_ratio * u.f_cut,
+            p.mass * G0 + p.f_normal_extra + p.cut_normal_ratio * p.cut_force(u.f_cut, t),
         );
         set(FA::F_friction, cylinder::friction_force(p, v));
         set(FA::F_stop, cylinder::stop_force(p, x, v));

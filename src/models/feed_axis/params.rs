@@ -42,6 +42,9 @@ pub struct AxisParams {
     pub v_creep: f64,
     pub f_normal_extra: f64,
     pub cut_normal_ratio: f64,
+    // built-in cut
+    pub f_cut_step: f64,
+    pub t_cut_step: f64,
 }
 
 impl AxisParams {
@@ -77,7 +80,30 @@ impl AxisParams {
             v_creep: r(FA::v_creep),
             f_normal_extra: r(FA::F_normal_extra),
             cut_normal_ratio: r(FA::cut_normal_ratio),
+            f_cut_step: r(FA::F_cut_step),
+            t_cut_step: r(FA::t_cut_step),
         }
+    }
+
+    /// Time tolerance of the built-in cut's switch (communication points
+    /// accumulated as t += h land within it).
+    fn cut_eps(&self) -> f64 {
+        1e-9 * self.t_cut_step.abs().max(1.0)
+    }
+
+    /// The cutting force at `t`: the input plus the built-in step once on.
+    pub fn cut_force(&self, f_cut_input: f64, t: f64) -> f64 {
+        if self.f_cut_step != 0.0 && t >= self.t_cut_step - self.cut_eps() {
+            f_cut_input + self.f_cut_step
+        } else {
+            f_cut_input
+        }
+    }
+
+    /// The built-in cut's switching time when it falls strictly inside (t0, t1).
+    pub fn cut_switch_within(&self, t0: f64, t1: f64) -> Option<f64> {
+        let (tc, eps) = (self.t_cut_step, self.cut_eps());
+        (self.f_cut_step != 0.0 && t0 < tc - eps && tc + eps < t1).then_some(tc)
     }
 
     /// Cross-parameter consistency (checked at initialisation).

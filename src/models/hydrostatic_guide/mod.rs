@@ -36,6 +36,9 @@ pub struct Inputs {
     pub ps: f64,
     /// dw_guide/dt over the step (host derivative or extrapolation; 0 = hold).
     pub w_rate: f64,
+    /// Pad position along the guide and its rate over the step.
+    pub x_table: f64,
+    pub x_rate: f64,
     /// Start of the step the inputs belong to.
     pub t0: f64,
 }
@@ -50,6 +53,8 @@ impl Inputs {
             x_cam: r(G::x_cam),
             ps: r(G::p_S),
             w_rate: 0.0,
+            x_table: r(G::x_table),
+            x_rate: 0.0,
             t0: 0.0,
         }
     }
@@ -66,10 +71,20 @@ pub fn nozzle_gap(p: &GuideParams, u: &Inputs, h: f64) -> f64 {
     }
 }
 
-/// Film thickness H = H0 + h − w(t), with w ramped at `w_rate` over the step.
+/// Guide-surface height under the pad at `t` and its rate: the input w_guide
+/// ramped at `w_rate`, plus the built-in waviness at the pad's position
+/// (x_table ramped at `x_rate`).
+#[inline]
+pub fn surface(p: &GuideParams, u: &Inputs, t: f64) -> (f64, f64) {
+    let tau = t - u.t0;
+    let (wp, slope) = p.waviness_at(u.x_table + u.x_rate * tau);
+    (u.w_guide + u.w_rate * tau + wp, u.w_rate + slope * u.x_rate)
+}
+
+/// Film thickness H = H0 + h − w(t).
 #[inline]
 pub fn film(p: &GuideParams, u: &Inputs, h: f64, t: f64) -> f64 {
-    p.h0 + h - (u.w_guide + u.w_rate * (t - u.t0))
+    p.h0 + h - surface(p, u, t).0
 }
 
 /// Pressures (P2, P2′, P3, cavitating) for state `x`.
@@ -87,7 +102,8 @@ pub fn pressures(p: &GuideParams, u: &Inputs, x: &State, t: f64) -> (f64, f64, f
     let gap = nozzle_gap(p, u, x[0]);
     let (p2, p2b, c1) = detector::face_pressures(p, u.ps, gap, x[3]);
     // squeeze: the film changes at Ḣ = ḣ − ẇ (eqs. (23), (25))
-    let (p3, c2) = pad::pocket_pressure(p, u.ps, x[2], film(p, u, x[0], t), x[1] - u.w_rate);
+    let w_dot = surface(p, u, t).1;
+    let (p3, c2) = pad::pocket_pressure(p, u.ps, x[2], film(p, u, x[0], t), x[1] - w_dot);
     (p2, p2b, p3, c1 || c2)
 }
 
@@ -125,7 +141,7 @@ impl OdeSystem<N> for GuideOde<'_> {
             let rates = [
                 ks * (q1 - q2 - p.a1 * x[3] - leak),
                 ks * (q1b - q2b + p.a1 * x[3] + leak),
-                kp * (q3 - q4 - p.a4() * (x[1] - u.w_rate)),
+                kp * (q3 - q4 - p.a4() * (x[1] - surface(p, u, t).1)),
             ];
             for (k, r) in rates.into_iter().enumerate() {
                 // cavitation: a pressure at absolute vacuum cannot fall further
@@ -159,6 +175,8 @@ pub struct HydrostaticGuide {
     flags: EventFlags,
     /// Last communication point and w_guide there, for input extrapolation.
     w_prev: Option<(f64, f64)>,
+    /// The same for x_table (the waviness profile is swept at its rate).
+    x_prev: Option<(f64, f64)>,
     /// Linear theory at the calibrated operating point (calculated parameters).
     theory: coefficients::Coefficients,
 }
@@ -176,7 +194,11 @@ impl HydrostaticGuide {
     /// spool) with zero velocities, from the calibrated operating point.
     pub fn steady_state(p: &GuideParams, u: &Inputs) -> State {
         let mut x = State::zeros();
-        x[0] = if p.closed_loop { u.z_ref } else { u.w_guide };
+        x[0] = if p.closed_loop {
+            u.z_ref
+        } else {
+            surface(p, u, u.t0).0
+        };
         let pinc = GuideParams {
             compressible: false,
             ..*p
@@ -237,6 +259,7 @@ impl Model for HydrostaticGuide {
             solver: Rodas4::new(),
             flags: EventFlags::default(),
             w_prev: None,
+            x_prev: None,
             theory: coefficients::coefficients(
                 &params,
                 &coefficients::OperatingPoint::model(&params),
@@ -255,6 +278,8 @@ impl Model for HydrostaticGuide {
         u.t0 = t;
         u.w_rate = store.input_rate(G::w_guide as u32, self.w_prev, t, self.params.extrapolate_w);
         self.w_prev = Some((t, u.w_guide));
+        u.x_rate = store.input_rate(G::x_table as u32, self.x_prev, t, true);
+        self.x_prev = Some((t, u.x_table));
         let opts = self.options();
         let ode = GuideOde { p: &self.params, u };
         let mut x = self.state();
@@ -292,6 +317,7 @@ impl Model for HydrostaticGuide {
         set(G::h_table, x[0]);
         set(G::v_table, x[1]);
         set(G::H_film, hf);
+        set(G::w_surface, surface(p, &u, u.t0).0);
         set(G::x_gap, nozzle_gap(p, &u, x[0]));
         set(G::y_spool, x[2]);
         set(G::P_2, p2);

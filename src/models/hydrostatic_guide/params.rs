@@ -12,6 +12,8 @@ use std::f64::consts::PI;
 pub struct GuideParams {
     pub closed_loop: bool,
     pub extrapolate_w: bool,
+    /// Built-in waviness along the guide: (amplitude, wavelength) pairs [m].
+    pub waviness: [(f64, f64); 2],
     pub lift_stop: f64,
     pub compressible: bool,
     pub rel_tol: f64,
@@ -55,6 +57,14 @@ pub struct GuideParams {
 }
 
 impl GuideParams {
+    /// The built-in waviness profile and its slope at position `x`.
+    pub fn waviness_at(&self, x: f64) -> (f64, f64) {
+        self.waviness.iter().fold((0.0, 0.0), |(w, dw), &(a, l)| {
+            let k = 2.0 * PI / l;
+            (w + a * (k * x).sin(), dw + a * k * (k * x).cos())
+        })
+    }
+
     /// Read Table 1 from the store and calibrate at supply `ps`.
     pub fn from_store(s: &Store) -> Result<Self, String> {
         let r = |v: G| s.real(v as u32);
@@ -62,6 +72,10 @@ impl GuideParams {
         let mut p = GuideParams {
             closed_loop: s.boolean(G::closed_loop as u32),
             extrapolate_w: s.boolean(G::extrapolate_w_guide as u32),
+            waviness: [
+                (r(G::waviness_amplitude), r(G::waviness_wavelength)),
+                (r(G::waviness_amplitude_2), r(G::waviness_wavelength_2)),
+            ],
             lift_stop: r(G::lift_stop),
             compressible: s.boolean(G::compressible as u32),
             rel_tol: r(G::rel_tol),

@@ -12,9 +12,9 @@ const KGF_S_PER_CM2: f64 = KGF_PER_CM2;
 /// kgf/cm³ (γ) in N/m³.
 const KGF_PER_CM3: f64 = KGF / (CM * CM * CM);
 
-const ALL_IN: &[&str] = &["z_ref", "w_guide", "F_ext", "x_cam", "p_S"];
+const ALL_IN: &[&str] = &["z_ref", "w_guide", "F_ext", "x_cam", "p_S", "x_table"];
 const GAP_IN: &[&str] = &["z_ref", "x_cam"];
-const FILM_IN: &[&str] = &["w_guide"];
+const FILM_IN: &[&str] = &["w_guide", "x_table"];
 
 variable_table! {
     /// Value references of the HydrostaticGuide.
@@ -35,6 +35,9 @@ variable_table! {
     p_S { name: "p_S", causality: Input, variability: Continuous, start: Start::Real(5.30 * KGF_PER_CM2), unit: "Pa", display_unit: "kgf/cm2",
         min: Some(0.0), max: Some(100.0 * KGF_PER_CM2),
         description: "Supply pressure Ps (gauge)", entity: "/guide/supply/p_S" },
+    x_table { name: "x_table", causality: Input, variability: Continuous, start: Start::Real(0.0), unit: "m", display_unit: "mm",
+        min: Some(-100.0), max: Some(100.0),
+        description: "Position of the pad along the guide (the FeedAxis's x_table), where the built-in waviness profile is looked up", entity: "/guide/guide/x_table" },
     // ---- options
     closed_loop { name: "closed_loop", causality: Parameter, variability: Fixed, start: Start::Bool(true),
         description: "true: the nozzle senses the table against the standard straight surface (unity feedback, Fig. 2); false: the gap is driven by x_cam", entity: "/guide/options/closed_loop" },
@@ -42,6 +45,18 @@ variable_table! {
         description: "When the host gives no input derivative (fmi2SetRealInputDerivatives), ramp w_guide over a step with the slope of its last two values, so the squeeze film sees the guide's motion; false = hold it", entity: "/guide/options/extrapolate_w_guide" },
     compressible { name: "compressible", causality: Parameter, variability: Fixed, start: Start::Bool(false),
         description: "Oil compressibility in the pocket and both spool chambers (false = the paper's assumption vi)", entity: "/guide/options/compressible" },
+    waviness_amplitude { name: "waviness_amplitude", causality: Parameter, variability: Fixed, start: Start::Real(0.0), unit: "m", display_unit: "um",
+        min: Some(-1e-3), max: Some(1e-3),
+        description: "Built-in guide waviness, first component: w_profile(x) = a1*sin(2 pi x/lambda1) + a2*sin(2 pi x/lambda2) at x = x_table, added to w_guide; 0 = off", entity: "/guide/waviness/a1" },
+    waviness_wavelength { name: "waviness_wavelength", causality: Parameter, variability: Fixed, start: Start::Real(20.0e-3), unit: "m", display_unit: "mm",
+        max: Some(100.0), positive: true,
+        description: "Wavelength lambda1 of the first waviness component", entity: "/guide/waviness/lambda1" },
+    waviness_amplitude_2 { name: "waviness_amplitude_2", causality: Parameter, variability: Fixed, start: Start::Real(0.0), unit: "m", display_unit: "um",
+        min: Some(-1e-3), max: Some(1e-3),
+        description: "Built-in guide waviness, second component a2 (0 = off)", entity: "/guide/waviness/a2" },
+    waviness_wavelength_2 { name: "waviness_wavelength_2", causality: Parameter, variability: Fixed, start: Start::Real(5.0e-3), unit: "m", display_unit: "mm",
+        max: Some(100.0), positive: true,
+        description: "Wavelength lambda2 of the second waviness component", entity: "/guide/waviness/lambda2" },
     rerun_recording { name: "rerun_recording", causality: Parameter, variability: Fixed, start: Start::Str(""),
         description: "Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer", entity: "/guide/options/rerun_recording" },
     rerun_recording_id { name: "rerun_recording_id", causality: Parameter, variability: Fixed, start: Start::Str(""),
@@ -136,7 +151,9 @@ variable_table! {
     v_table { name: "v_table", causality: Output, unit: "m/s", display_unit: "mm/s",
         description: "Table vertical velocity", entity: "/guide/table/v" },
     H_film { name: "H_film", causality: Output, unit: "m", display_unit: "um",
-        description: "Oil-film thickness under the pad H = H0 + h - w_guide", entity: "/guide/film/H", depends_on: FILM_IN },
+        description: "Oil-film thickness under the pad H = H0 + h - w_surface", entity: "/guide/film/H", depends_on: FILM_IN },
+    w_surface { name: "w_surface", causality: Output, unit: "m", display_unit: "um",
+        description: "Guide-surface height under the pad: w_guide + the built-in waviness profile at x_table", entity: "/guide/guide/w_surface", depends_on: FILM_IN },
     x_gap { name: "x_gap", causality: Output, unit: "m", display_unit: "um",
         description: "Nozzle-flapper gap X", entity: "/guide/detector/X", depends_on: GAP_IN },
     y_spool { name: "y_spool", causality: Output, unit: "m", display_unit: "um",
