@@ -1,87 +1,165 @@
-"""The NC feed axis co-simulated with fmpy: a fixed-step Gauss-Seidel master
-over the three FMUs, with the same coupling as `cargo run -p viewer -- demo`.
+"""The NC feed axis co-simulated with fmpy: a fixed-step master over the SSP
+archive `target/fmu/NCAxis.ssp` (fmu/ssp/SystemStructure.ssd and the three
+FMUs), using fmpy's FMU2Slave API. The coupling, the parameters and the
+default experiment all come from the SSD, checked by `ssp_system.load`:
 
-    ServoValve  i_diff <- FeedAxis.i_cmd; p_A, p_B <- FeedAxis.p_A, p_B
-    FeedAxis    Q_A, Q_B <- ServoValve.Q_A, Q_B; F_cut = 500 N from t = 3 s
-    HydrostaticGuide  F_ext <- FeedAxis.F_normal - F_normal(0) (the pad is sized for
-                      the table weight); w_guide <- 5 um sin(2 pi x_table / 20 mm)
+    ServoValve        i_diff <- FeedAxis.i_cmd; p_A, p_B <- FeedAxis.p_A, p_B
+    FeedAxis          Q_A, Q_B <- ServoValve.Q_A, Q_B; built-in cut 500 N from 3 s
+    HydrostaticGuide  F_ext <- FeedAxis.F_normal (the load besides the table weight);
+                      x_table <- FeedAxis.x_table (built-in 5 um waviness, 20 mm pitch)
 
-Order per communication step: valve, axis, guide (each sees the others'
-latest outputs). The valve runs with the paper's 3 mA, 100 Hz dither.
+Algorithm: Gauss-Seidel in the SSD's component order (valve, axis, guide; each
+sees the others' latest outputs, as `cargo run -p viewer -- demo` does) or
+Jacobi (`jacobi=True`: all step on the previous step's outputs, as libcosim's
+fixed-step algorithm does). Communication points are t_k = t0 + k*h. Inputs are
+initialised in initialisation mode by two Gauss-Seidel sweeps over the
+connections, so every FMU starts from its partners' initial outputs.
 
-    .venv/bin/python scripts/nc_axis_fmpy.py [step_size] [stop_time]
+`Master` keeps its FMU instances: `run()` again resets them with fmi2Reset
+(the dask sweep reuses one master per worker).
+
+    .venv/bin/python scripts/nc_axis_fmpy.py [step_size] [stop_time] [--jacobi]
 """
 
-import math
 import pathlib
 import sys
+import time
 
 import numpy as np
-from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import ssp_system  # noqa: E402
+
 REPO = pathlib.Path(__file__).resolve().parents[1]
+SSP = REPO / "target" / "fmu" / "NCAxis.ssp"
+
+# what run() returns by default: (result key, component, variable)
+OUTPUTS = [
+    ("x_table", "axis", "x_table"),
+    ("following_error", "axis", "following_error"),
+    ("i_cmd", "axis", "i_cmd"),
+    ("H_film", "guide", "H_film"),
+    ("straightness_error", "guide", "straightness_error"),
+]
 
 
-class Slave:
-    """One FMU instance with name-based get/set."""
+class Master:
+    """Fixed-step co-simulation of an SSP system with fmpy."""
 
-    def __init__(self, fmu_dir, model, start=None, stop=10.0):
-        path = str(pathlib.Path(fmu_dir) / f"{model}.fmu")
-        md = read_model_description(path)
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.start = {v.name: float(v.start) for v in md.modelVariables
-                      if v.start is not None and v.type == "Real"}
-        self.s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model,
-                           instanceName=model)
-        self.s.instantiate()
-        self.s.setupExperiment(startTime=0.0, stopTime=stop)
-        self.s.enterInitializationMode()
-        for k, v in (start or {}).items():
-            self.s.setReal([self.vr[k]], [v])
-        self.s.exitInitializationMode()
+    def __init__(self, ssp=SSP, jacobi=False):
+        self.system = ssp if isinstance(ssp, ssp_system.System) else ssp_system.load(ssp)
+        self.jacobi = jacobi
+        self.slaves = {}
+        self.vr = {}
+        from fmpy import extract
 
-    def get(self, *names):
-        return self.s.getReal([self.vr[n] for n in names])
+        for name, c in self.system.components.items():
+            unzip = extract(str(c.fmu))
+            self.vr[name] = {v.name: v.valueReference for v in c.md.modelVariables}
+            s = FMU2Slave(guid=c.md.guid, unzipDirectory=unzip,
+                          modelIdentifier=c.md.coSimulation.modelIdentifier, instanceName=name)
+            s.instantiate()
+            self.slaves[name] = s
+        self._used = False
+        # per component: its input connections (end connector vr, start component, start vr)
+        self._inputs = {name: [] for name in self.slaves}
+        for k in self.system.connections:
+            (a, ac), (b, bc) = k.start, k.end
+            self._inputs[b].append((self.vr[b][bc], a, self.vr[a][ac]))
 
-    def set(self, **values):
-        self.s.setReal([self.vr[k] for k in values], list(values.values()))
+    def _set(self, comp, name, value):
+        s, vr = self.slaves[comp], self.vr[comp][name]
+        if isinstance(value, bool):
+            s.setBoolean([vr], [value])
+        elif isinstance(value, int) and not isinstance(value, bool):
+            var = self.system.components[comp].variable(name)
+            (s.setInteger if var.type == "Integer" else s.setReal)([vr], [value])
+        elif isinstance(value, str):
+            s.setString([vr], [value])
+        else:
+            s.setReal([vr], [float(value)])
+
+    def _propagate(self, comp):
+        """Set `comp`'s connected inputs from its partners' current outputs."""
+        ins = self._inputs[comp]
+        if ins:
+            vals = [self.slaves[a].getReal([avr])[0] for _, a, avr in ins]
+            self.slaves[comp].setReal([vr for vr, _, _ in ins], vals)
+
+    def run(self, stop=None, h=None, parameters=None, outputs=OUTPUTS):
+        """Simulate from the SSD's start time to `stop` at step `h` (defaults:
+        the SSD's DefaultExperiment and step). `parameters` overrides or adds
+        start values: {"axis.K_v": 30.0, ...}. Returns {"t": ..., key: array}."""
+        sysd = self.system
+        t0 = sysd.start_time
+        stop = sysd.stop_time if stop is None else stop
+        h = sysd.step_size if h is None else h
+        overrides = {}
+        for key, value in (parameters or {}).items():
+            comp, _, var = key.partition(".")
+            if comp not in self.slaves or var not in self.vr[comp]:
+                raise ssp_system.CouplingError(f"parameter override {key}: no such component variable")
+            overrides.setdefault(comp, {})[var] = value
+        for name, s in self.slaves.items():
+            if self._used:
+                s.reset()
+            s.setupExperiment(startTime=t0, stopTime=stop)
+            for var, value in {**sysd.components[name].parameters, **overrides.get(name, {})}.items():
+                self._set(name, var, value)
+            s.enterInitializationMode()
+        self._used = True
+        for _ in range(2):
+            for name in self.slaves:
+                self._propagate(name)
+        for s in self.slaves.values():
+            s.exitInitializationMode()
+        n = int(round((stop - t0) / h))
+        if abs(n * h - (stop - t0)) > 1e-9 * max(1.0, stop):
+            raise ValueError(f"stop - start = {stop - t0} s is not a multiple of the step {h} s")
+        order = list(self.slaves)
+        probes = [(key, self.slaves[c], self.vr[c][v]) for key, c, v in outputs]
+        out = np.empty((n + 1, len(probes)))
+        out[0] = [s.getReal([vr])[0] for _, s, vr in probes]
+        for k in range(n):
+            t = t0 + k * h
+            if self.jacobi:
+                for name in order:
+                    self._propagate(name)
+                for name in order:
+                    self.slaves[name].doStep(t, h)
+            else:
+                for name in order:
+                    self._propagate(name)
+                    self.slaves[name].doStep(t, h)
+            out[k + 1] = [s.getReal([vr])[0] for _, s, vr in probes]
+        res = {"t": t0 + h * np.arange(n + 1)}
+        res.update({key: out[:, j] for j, (key, _, _) in enumerate(probes)})
+        return res
 
     def close(self):
-        self.s.terminate()
-        self.s.freeInstance()
+        for s in self.slaves.values():
+            s.terminate()
+            s.freeInstance()
+        self.slaves = {}
 
 
-def run(h=1e-3, stop=8.0, fmu_dir=REPO / "target" / "fmu"):
-    """Simulate; returns arrays t, x_table, following_error, i_cmd, H_film, straightness_error."""
-    valve = Slave(fmu_dir, "ServoValve", {"dither_amplitude": 3e-3}, stop)
-    axis = Slave(fmu_dir, "FeedAxis", None, stop)
-    guide = Slave(fmu_dir, "HydrostaticGuide", None, stop)
-    f_normal0 = axis.get("F_normal")[0]
-    n = int(round(stop / h))
-    out = np.empty((n, 6))
-    for k in range(n):
-        t = k * h
-        i, pa, pb = axis.get("i_cmd", "p_A", "p_B")
-        valve.set(i_diff=i, p_A=pa, p_B=pb)
-        valve.s.doStep(t, h)
-        qa, qb = valve.get("Q_A", "Q_B")
-        axis.set(Q_A=qa, Q_B=qb, F_cut=500.0 if t >= 3.0 else 0.0)
-        axis.s.doStep(t, h)
-        x, e, f_normal = axis.get("x_table", "following_error", "F_normal")
-        guide.set(F_ext=f_normal - f_normal0, w_guide=5e-6 * math.sin(2 * math.pi * x / 0.02))
-        guide.s.doStep(t, h)
-        hf, se = guide.get("H_film", "straightness_error")
-        out[k] = (t + h, x, e, i, hf, se)
-    for s in (valve, axis, guide):
-        s.close()
-    return {name: out[:, j] for j, name in
-            enumerate(["t", "x_table", "following_error", "i_cmd", "H_film", "straightness_error"])}
+def run(h=1e-3, stop=8.0, ssp=SSP, jacobi=False, parameters=None):
+    """One run on a fresh master."""
+    m = Master(ssp, jacobi)
+    try:
+        return m.run(stop, h, parameters)
+    finally:
+        m.close()
 
 
 if __name__ == "__main__":
-    h = float(sys.argv[1]) if len(sys.argv) > 1 else 1e-3
-    stop = float(sys.argv[2]) if len(sys.argv) > 2 else 8.0
-    r = run(h, stop)
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    h = float(args[0]) if args else 1e-3
+    stop = float(args[1]) if len(args) > 1 else 8.0
+    w = time.perf_counter()
+    r = run(h, stop, jacobi="--jacobi" in sys.argv)
+    w = time.perf_counter() - w
     print(f"final x {r['x_table'][-1] * 1e3:.4f} mm, film {r['H_film'].min() * 1e6:.2f}"
-          f"..{r['H_film'].max() * 1e6:.2f} um")
+          f"..{r['H_film'].max() * 1e6:.2f} um; {w:.2f} s wall for {stop:g} s "
+          f"({w / stop:.3f} s per simulated second)")

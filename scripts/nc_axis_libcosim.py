@@ -1,0 +1,89 @@
+"""The NC feed axis in the Open Simulation Platform's libcosim (libcosimpy):
+libcosim loads the same SSP archive (`target/fmu/NCAxis.ssp`) itself — its
+connections, parameter bindings and the OSP fixed-step annotation; no OSP
+system-structure file is needed. The archive is checked with
+`ssp_system.load` first, because libcosim does not check units or missing
+connections.
+
+libcosim's fixed-step algorithm steps all FMUs on the previous step's outputs
+(Jacobi). Times are integer nanoseconds in libcosim.
+
+    .venv/bin/python scripts/nc_axis_libcosim.py [step_size] [stop_time]
+"""
+
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import ssp_system  # noqa: E402
+from nc_axis_fmpy import OUTPUTS, SSP  # noqa: E402
+
+NS_PER_S = 1_000_000_000
+
+
+def _ns(t):
+    return int(round(t * NS_PER_S))
+
+
+def run(h=1e-3, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS):
+    """Simulate in libcosim; returns {"t": ..., key: array} like nc_axis_fmpy.run
+    but without the initial point (t = h, 2h, ..., stop)."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy._internal import get_last_error_message
+
+    system = ssp_system.load(ssp)
+    log_output_level(CosimLogLevel.ERROR)
+    try:
+        ex = CosimExecution.from_ssp_file(str(ssp), step_size=_ns(h))
+    except AssertionError as e:
+        raise RuntimeError(f"libcosim could not load {ssp}: {get_last_error_message()}") from e
+    index = {}
+    for info in ex.slave_infos():
+        name = info.name.decode()
+        index[name] = (info.index, {v.name.decode(): v.reference for v in ex.slave_variables(info.index)})
+    for key, value in (parameters or {}).items():
+        comp, _, var = key.partition(".")
+        if comp not in index or var not in index[comp][1]:
+            raise ssp_system.CouplingError(f"parameter override {key}: no such component variable")
+        kind = system.components[comp].variable(var).type
+        slave, vr = index[comp][0], index[comp][1][var]
+        {"Real": ex.real_initial_value, "Integer": ex.integer_initial_value,
+         "Boolean": ex.boolean_initial_value, "String": ex.string_initial_value}[kind](slave, vr, value)
+    n = int(round(stop / h))
+    if abs(n * h - stop) > 1e-9 * max(1.0, stop):
+        raise ValueError(f"stop = {stop} s is not a multiple of the step {h} s")
+    obs = CosimObserver.create_time_series(buffer_size=n + 10)
+    ex.add_observer(obs)
+    probes = [(key, *index[c][:1], index[c][1][v]) for key, c, v in outputs]
+    for _, slave, vr in probes:
+        obs.start_time_series(slave, vr, CosimVariableType.REAL)
+    ok = ex.simulate_until(_ns(stop))
+    if not ok:
+        raise RuntimeError(f"libcosim stopped: {get_last_error_message()}")
+    res = {}
+    for key, slave, vr in probes:
+        # (libcosimpy 0.0.6 trims samples by counting step numbers equal to 0,
+        # so step 0 cannot be read back: the series start at step 1, t = h)
+        times, steps, values = obs.time_series_real_samples(slave, vr, from_step=1, sample_count=n)
+        if len(values) != n or steps[-1] != n:
+            raise RuntimeError(f"libcosim returned {len(values)} of {n} samples of {key}")
+        res[key] = np.asarray(values)
+        res.setdefault("t", np.asarray(times, dtype=float) / NS_PER_S)
+    return res
+
+
+if __name__ == "__main__":
+    h = float(sys.argv[1]) if len(sys.argv) > 1 else 1e-3
+    stop = float(sys.argv[2]) if len(sys.argv) > 2 else 8.0
+    w = time.perf_counter()
+    r = run(h, stop)
+    w = time.perf_counter() - w
+    print(f"{len(r['t'])} points {r['t'][0]}..{r['t'][-1]} s: final x {r['x_table'][-1] * 1e3:.4f} mm, "
+          f"film {r['H_film'].min() * 1e6:.2f}..{r['H_film'].max() * 1e6:.2f} um; "
+          f"{w:.2f} s wall ({w / stop:.3f} s per simulated second)")

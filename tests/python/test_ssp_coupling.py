@@ -1,0 +1,118 @@
+"""NCAxis.ssp as shipped is a consistent coupling; broken couplings (a missing
+connection, a unit mismatch, a wrong name or direction, a schema error) stop
+every engine with a clear error before any FMU is stepped."""
+
+import pathlib
+import sys
+import zipfile
+
+import pytest
+
+from conftest import FMU_DIR, REPO
+
+sys.path.insert(0, str(REPO / "scripts"))
+import nc_axis_fmpy  # noqa: E402
+import nc_axis_libcosim  # noqa: E402
+import ssp_system  # noqa: E402
+
+SSP = FMU_DIR / "NCAxis.ssp"
+
+
+def ssd_text():
+    with zipfile.ZipFile(SSP) as z:
+        return z.read("SystemStructure.ssd").decode()
+
+
+def variant(tmp_path, edit, name="broken.ssp"):
+    """A copy of NCAxis.ssp with its SSD edited by `edit(text) -> text`."""
+    text = ssd_text()
+    new = edit(text)
+    assert new != text, "the edit must change the SSD"
+    out = tmp_path / name
+    with zipfile.ZipFile(SSP) as src, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            data = new.encode() if item.filename == "SystemStructure.ssd" else src.read(item)
+            dst.writestr(item, data)
+    return out
+
+
+def test_the_shipped_ssp_is_consistent():
+    s = ssp_system.load(SSP)
+    assert list(s.components) == ["valve", "axis", "guide"]
+    assert len(s.connections) == 7
+    assert (s.start_time, s.stop_time, s.step_size) == (0.0, 8.0, 1e-3)
+    # the axis hands the guide only the load besides the table weight: -M g
+    m = float(s.components["axis"].variable("M").start)
+    assert s.components["axis"].parameters["F_normal_extra"] == pytest.approx(-m * 9.80665, abs=0.01)
+    assert s.components["valve"].parameters["dither_amplitude"] == 3e-3
+    # every FMU input the coupling feeds is an input connector with one driver
+    ends = {c.end for c in s.connections}
+    for name, comp in s.components.items():
+        for k in comp.connectors.values():
+            assert (k.kind == "input") == ((name, k.name) in ends)
+
+
+def drop(line):
+    return lambda text: "\n".join(x for x in text.splitlines() if line not in x)
+
+
+BROKEN = {
+    "missing connection": (
+        drop('startConnector="p_A" endElement="valve"'),
+        "missing connection: the input connector valve.p_A"),
+    "unit mismatch at a connector": (
+        lambda t: t.replace('<ssd:Connector name="p_A" kind="input"><ssc:Real unit="Pa"/>',
+                            '<ssd:Connector name="p_A" kind="input"><ssc:Real unit="bar"/>').replace(
+            '<ssc:Unit name="Pa">', '<ssc:Unit name="bar"><ssc:BaseUnit kg="1" m="-1" s="-2" factor="1e5"/>'
+            '</ssc:Unit>\n    <ssc:Unit name="Pa">'),
+        "unit mismatch: connector valve.p_A is declared in 'bar' but the FMU's p_A is in 'Pa'"),
+    "unit mismatch along a connection": (
+        lambda t: t.replace('startConnector="x_table" endElement="guide" endConnector="x_table"',
+                            'startConnector="x_table" endElement="guide" endConnector="F_ext"').replace(
+            'startConnector="F_normal" endElement="guide" endConnector="F_ext"',
+            'startConnector="F_normal" endElement="guide" endConnector="x_table"'),
+        "unit mismatch: connection axis.F_normal -> guide.x_table joins 'N' to 'm'"),
+    "undefined unit": (
+        lambda t: t.replace('<ssv:Real value="0.003" unit="A"/>', '<ssv:Real value="0.003" unit="mA"/>'),
+        "parameter valve.dither_amplitude: unit 'mA' is not defined"),
+    "unknown variable": (
+        lambda t: t.replace('name="F_ext" kind="input"', 'name="F_load" kind="input"'),
+        "connector guide.F_load: resources/HydrostaticGuide.fmu has no variable 'F_load'"),
+    "output driven as an input": (
+        lambda t: t.replace('<ssd:Connector name="Q_A" kind="output">', '<ssd:Connector name="Q_A" kind="input">'),
+        "connector valve.Q_A: declared input but Q_A is output"),
+    "two drivers": (
+        lambda t: t.replace(
+            '<ssd:Connection startElement="axis" startConnector="x_table" endElement="guide" endConnector="x_table"/>',
+            '<ssd:Connection startElement="axis" startConnector="x_table" endElement="guide" endConnector="x_table"/>\n'
+            '      <ssd:Connection startElement="axis" startConnector="following_error" endElement="guide" '
+            'endConnector="x_table"/>'),
+        "guide.x_table is driven by 2 connections"),
+    "schema violation": (
+        lambda t: t.replace('name="F_ext" kind="input"', 'name="F_ext" kind="sideways"'),
+        "is not valid SSP 1.0"),
+    "parameter of the wrong type": (
+        lambda t: t.replace('<ssv:Real value="500" unit="N"/>', '<ssv:Boolean value="true"/>'),
+        "parameter axis.F_cut_step: value of type Boolean for the Real variable"),
+}
+
+
+@pytest.mark.parametrize("case", list(BROKEN))
+def test_a_broken_coupling_stops_every_engine_with_a_clear_error(case, tmp_path):
+    edit, message = BROKEN[case]
+    ssp = variant(tmp_path, edit)
+    with pytest.raises(ssp_system.CouplingError, match=None) as e:
+        ssp_system.load(ssp)
+    assert message in str(e.value), str(e.value)
+    # the engines load through the same check: nothing is instantiated or stepped
+    with pytest.raises(ssp_system.CouplingError) as e_fmpy:
+        nc_axis_fmpy.run(1e-3, 0.01, ssp)
+    assert message in str(e_fmpy.value)
+    with pytest.raises(ssp_system.CouplingError) as e_lc:
+        nc_axis_libcosim.run(1e-3, 0.01, ssp)
+    assert message in str(e_lc.value)
+
+
+def test_a_missing_archive_is_named(tmp_path):
+    with pytest.raises(ssp_system.CouplingError, match="no such SSP archive"):
+        ssp_system.load(pathlib.Path(tmp_path) / "nothing.ssp")
