@@ -1,0 +1,232 @@
+"""Parameter sweeps and tolerance studies of the NC axis (NCAxis.ssp) on dask.
+
+Each point is one run of the coupled system through the fmpy master
+(`nc_axis_fmpy.Master`) with some start values overridden. Every dask worker
+holds one master — three FMU instances — for the whole sweep and reuses it
+with fmi2Reset between points; the SSP archive travels to the workers with
+the worker plugin, so a real cluster needs only fmpy/numpy installed.
+
+    # 3 x 3 grid on a LocalCluster (2 workers), results in sweep.csv/.parquet/.png
+    .venv/bin/python scripts/nc_axis_sweep.py --param axis.K_v=10,20,30 \\
+        --param supply=50e5,60e5,70e5 --stop 8 --out sweep
+    # on a running cluster
+    .venv/bin/python scripts/nc_axis_sweep.py --scheduler tcp://10.0.0.5:8786 ...
+
+`--param NAME=v1,v2,...` sweeps a start value (component.variable, SI units);
+several --param give the full grid. `supply` is the supply pressure: it sets
+the valve's p_S and the axis's initial chamber pressure p_init = p_S/2
+together. Tolerance studies: `--param valve.i_coercive=0.3e-3,0.5e-3,0.7e-3`,
+`--param axis.bulk_modulus=1.0e9,1.4e9,1.8e9`, ...
+
+Per point (the metrics of `cargo run -p viewer -- demo`): cruise following
+error, final position error, positioning time, overshoot, film range, table
+straightness error, peak current.
+"""
+
+import argparse
+import itertools
+import pathlib
+import sys
+import tempfile
+
+import numpy as np
+from distributed import WorkerPlugin
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import nc_axis_fmpy  # noqa: E402
+import ssp_system  # noqa: E402
+
+OUTPUTS = nc_axis_fmpy.OUTPUTS + [("x_ref", "axis", "x_ref"), ("v_ref", "axis", "v_ref")]
+METRICS = ["cruise_following_error", "final_position_error", "positioning_time", "overshoot",
+           "film_min", "film_max", "straightness_max", "i_cmd_peak"]
+
+
+def expand(point):
+    """Pseudo-parameters -> start values of the components."""
+    out = {}
+    for k, v in point.items():
+        if k == "supply":
+            out["valve.p_S"] = v
+            out["axis.p_init"] = v / 2
+        else:
+            out[k] = v
+    return out
+
+
+def metrics(r, target, feed_rate, t_cut):
+    """The demo's summary figures of one run (SI units)."""
+    t, x = r["t"], r["x_table"]
+    cruise = (np.abs(r["v_ref"] - feed_rate) < 1e-9) & (t < t_cut)
+    x_end = x[-1]
+    off = np.nonzero(np.abs(x - x_end) > 10e-6)[0]
+    settle = t[off[-1]] if len(off) else t[0]
+    late = t > 0.5
+    return {
+        "cruise_following_error": float(r["following_error"][cruise].mean()) if cruise.any() else np.nan,
+        "final_position_error": float(target - x_end),
+        "positioning_time": float(settle),
+        "overshoot": float(max(0.0, x.max() - target)),
+        "film_min": float(r["H_film"][late].min()),
+        "film_max": float(r["H_film"][late].max()),
+        "straightness_max": float(np.abs(r["straightness_error"][late]).max()),
+        "i_cmd_peak": float(np.abs(r["i_cmd"]).max()),
+    }
+
+
+def simulate(master, point, stop, h):
+    """One point on `master` (reset and reused)."""
+    values = expand(point)
+    r = master.run(stop, h, values, OUTPUTS)
+    axis = master.system.components["axis"]
+    start = {**{v.name: v.start for v in axis.md.modelVariables}, **axis.parameters}
+    get = lambda name: float(values.get(f"axis.{name}", start[name]))  # noqa: E731
+    return metrics(r, get("x_target"), get("feed_rate"),
+                   get("t_cut_step") if get("F_cut_step") != 0 else np.inf)
+
+
+class MasterPlugin(WorkerPlugin):
+    """Dask worker plugin: one fmpy master per worker, made from the SSP
+    archive's bytes on the worker's own disk, reused for every point."""
+
+    name = "ncaxis-master"
+
+    def __init__(self, ssp_bytes):
+        self.ssp_bytes = ssp_bytes
+
+    def setup(self, worker):
+        d = pathlib.Path(tempfile.mkdtemp(prefix="ncaxis_"))
+        (d / "NCAxis.ssp").write_bytes(self.ssp_bytes)
+        worker.ncaxis_master = nc_axis_fmpy.Master(d / "NCAxis.ssp")
+        worker.ncaxis_runs = 0
+
+    def teardown(self, worker):
+        m = getattr(worker, "ncaxis_master", None)
+        if m is not None:
+            m.close()
+
+
+def _worker_task(point, stop, h):
+    from distributed import get_worker
+
+    w = get_worker()
+    w.ncaxis_runs += 1
+    res = simulate(w.ncaxis_master, point, stop, h)
+    res["worker"] = w.address
+    res["worker_run"] = w.ncaxis_runs
+    return res
+
+
+def grid(params):
+    """{"axis.K_v": [10, 20], ...} -> list of point dicts (full grid)."""
+    names = list(params)
+    return [dict(zip(names, combo)) for combo in itertools.product(*(params[n] for n in names))]
+
+
+def run_sweep(points, ssp=nc_axis_fmpy.SSP, stop=8.0, h=1e-3, scheduler=None, n_workers=2,
+              show_progress=True):
+    """Run `points` on dask; returns a pandas DataFrame (one row per point, in
+    order: the point's values, the metrics, the worker and its run count)."""
+    import cloudpickle
+    import pandas as pd
+    from distributed import Client, LocalCluster, progress
+
+    # check the coupling here, before anything is shipped to workers
+    ssp_system.load(ssp)
+    # our modules travel by value, so workers need not have them on their path
+    for mod in (sys.modules[__name__], nc_axis_fmpy, ssp_system):
+        cloudpickle.register_pickle_by_value(mod)
+    cluster = None
+    if scheduler is None:
+        cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                               host="127.0.0.1", dashboard_address=None)
+    client = Client(scheduler or cluster)
+    try:
+        client.register_plugin(MasterPlugin(pathlib.Path(ssp).read_bytes()))
+        futures = [client.submit(_worker_task, p, stop, h, pure=False) for p in points]
+        if show_progress:
+            progress(futures)
+            print()
+        results = client.gather(futures)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    rows = [{**p, **r} for p, r in zip(points, results)]
+    return pd.DataFrame(rows)
+
+
+def run_serial(points, ssp=nc_axis_fmpy.SSP, stop=8.0, h=1e-3):
+    """The same points, one fresh master each (the reference for the dask run)."""
+    out = []
+    for p in points:
+        m = nc_axis_fmpy.Master(ssp)
+        try:
+            out.append(simulate(m, p, stop, h))
+        finally:
+            m.close()
+    return out
+
+
+def write(df, out, params):
+    """<out>.csv, <out>.parquet and <out>.png (metrics over the first swept
+    parameter, one line per value of the others)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = pathlib.Path(out)
+    df.to_csv(out.with_suffix(".csv"), index=False)
+    df.to_parquet(out.with_suffix(".parquet"), index=False)
+    names = list(params)
+    xname, others = names[0], names[1:]
+    panels = [("cruise_following_error", 1e6, "cruise following error [um]"),
+              ("final_position_error", 1e6, "final position error under the cut [um]"),
+              ("film_min", 1e6, "minimum film thickness [um]"),
+              ("straightness_max", 1e6, "table straightness error [um]")]
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7), constrained_layout=True)
+    groups = df.groupby(others) if others else [((), df)]
+    for key, g in groups:
+        key = key if isinstance(key, tuple) else (key,)
+        label = ", ".join(f"{n} = {v:g}" for n, v in zip(others, key)) or None
+        g = g.sort_values(xname)
+        for ax, (col, scale, title) in zip(axes.flat, panels):
+            ax.plot(g[xname], g[col] * scale, "o-", label=label)
+            ax.set_title(title)
+            ax.set_xlabel(xname)
+            ax.grid(True, alpha=0.3)
+            ax.ticklabel_format(axis="y", useOffset=False)
+    if others:
+        axes.flat[0].legend(fontsize=8)
+    fig.suptitle(f"NC axis sweep ({len(df)} points)")
+    fig.savefig(out.with_suffix(".png"), dpi=110)
+    plt.close(fig)
+    return [out.with_suffix(s) for s in (".csv", ".parquet", ".png")]
+
+
+def parse_param(spec):
+    name, _, values = spec.partition("=")
+    if not values:
+        raise argparse.ArgumentTypeError(f"--param {spec}: expected NAME=v1,v2,...")
+    return name.strip(), [float(v) for v in values.split(",")]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--param", type=parse_param, action="append", required=True)
+    ap.add_argument("--ssp", default=str(nc_axis_fmpy.SSP))
+    ap.add_argument("--stop", type=float, default=8.0)
+    ap.add_argument("--step", type=float, default=1e-3)
+    ap.add_argument("--scheduler", default=None, help="address of a running dask scheduler")
+    ap.add_argument("--workers", type=int, default=2, help="LocalCluster size")
+    ap.add_argument("--out", default="sweep")
+    a = ap.parse_args(argv)
+    params = dict(a.param)
+    df = run_sweep(grid(params), a.ssp, a.stop, a.step, a.scheduler, a.workers)
+    for p in write(df, a.out, params):
+        print("wrote", p)
+    print(df[list(params) + METRICS].to_string(index=False))
+
+
+if __name__ == "__main__":
+    main()

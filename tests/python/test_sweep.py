@@ -1,0 +1,72 @@
+"""A small parameter sweep of the NC axis on a dask LocalCluster (8 points,
+two workers, one reused fmpy master each): results equal serial runs on fresh
+instances, the table and plot are written, and the swept physics shows."""
+
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import FMU_DIR, REPO
+
+sys.path.insert(0, str(REPO / "scripts"))
+import nc_axis_sweep  # noqa: E402
+
+SSP = FMU_DIR / "NCAxis.ssp"
+PARAMS = {"axis.K_v": [10.0, 20.0, 30.0, 40.0], "supply": [50e5, 70e5]}
+STOP = 6.0
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    points = nc_axis_sweep.grid(PARAMS)
+    df = nc_axis_sweep.run_sweep(points, SSP, STOP, 1e-3, n_workers=2, show_progress=False)
+    return points, df
+
+
+def test_dask_results_equal_serial_runs_on_fresh_instances(sweep):
+    points, df = sweep
+    assert len(points) == len(df) == 8
+    serial = nc_axis_sweep.run_serial(points, SSP, STOP, 1e-3)
+    for (_, row), ref in zip(df.iterrows(), serial):
+        for m in nc_axis_sweep.METRICS:
+            # fmi2Reset gives exactly the fresh instance's run
+            assert row[m] == pytest.approx(ref[m], rel=1e-12, abs=1e-15), (m, row.to_dict(), ref)
+
+
+def test_each_worker_reused_one_master(sweep):
+    _, df = sweep
+    per_worker = df.groupby("worker")["worker_run"]
+    assert 1 <= df["worker"].nunique() <= 2
+    # run counts on each worker are 1..n (one master, reset between points)
+    for _, runs in per_worker:
+        assert sorted(runs) == list(range(1, len(runs) + 1))
+    assert df["worker_run"].max() >= 4
+
+
+def test_the_sweep_shows_the_physics(sweep):
+    _, df = sweep
+    # following error at constant feed: e = v/(K_v * K_q(p_S)/K_q(design));
+    # the valve's flow gain goes with sqrt(p_S) (orifice flow)
+    v = 10e-3
+    for _, row in df.iterrows():
+        design = 70 * 98066.5
+        expected = v / row["axis.K_v"] * np.sqrt(design / row["supply"])
+        assert row["cruise_following_error"] == pytest.approx(expected, rel=0.05), row.to_dict()
+    # the static error under the 500 N cut falls as 1/K_v (leakage compliance)
+    lo = df[df["supply"] == 70e5].sort_values("axis.K_v")
+    ratio = lo["final_position_error"].to_numpy() * lo["axis.K_v"].to_numpy()
+    assert np.ptp(ratio) < 0.1 * ratio.mean(), ratio
+
+
+def test_results_written_as_csv_parquet_and_png(sweep, tmp_path):
+    _, df = sweep
+    files = nc_axis_sweep.write(df, tmp_path / "sweep", PARAMS)
+    csv, parquet, png = files
+    back = pd.read_csv(csv)
+    assert np.allclose(back["cruise_following_error"], df["cruise_following_error"])
+    pq = pd.read_parquet(parquet)
+    assert list(pq.columns) == list(df.columns) and len(pq) == 8
+    data = png.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20_000
