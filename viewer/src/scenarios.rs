@@ -592,6 +592,7 @@ fn demo(out: &mut Output) -> Result<String, String> {
     let own = out.viewer_stream("hydroservo-demo", Some(bp))?;
     let h = 1e-3;
     let n = 8000;
+    let wall = std::time::Instant::now();
     let (mut e_cruise, mut n_cruise) = (0.0, 0);
     let (mut h_min, mut h_max, mut straight): (f64, f64, f64) = (f64::MAX, f64::MIN, 0.0);
     let mut rows: Vec<[f64; 7]> = Vec::with_capacity(n);
@@ -678,6 +679,7 @@ fn demo(out: &mut Output) -> Result<String, String> {
     own.send_columns("/demo/F_cut", [t], cols)
         .map_err(|e| e.to_string())?;
     own.flush_blocking().map_err(|e| e.to_string())?;
+    let wall = wall.elapsed().as_secs_f64();
     let final_x = axis.get("x_table")?;
     valve.finish()?;
     axis.finish()?;
@@ -716,6 +718,11 @@ fn demo(out: &mut Output) -> Result<String, String> {
         "  table straightness error over the 5 um guide waviness {:.2} um; peak {:.2} um at t = {t_straight:.3} s after the cut's vertical load step",
         straight_cruise * 1e6,
         straight * 1e6
+    );
+    s += &format!(
+        "\n  wall time {wall:.2} s for {:.0} s simulated ({:.3} s per simulated second, three FMUs recording)",
+        n as f64 * h,
+        wall / (n as f64 * h)
     );
     Ok(s)
 }

@@ -1,0 +1,71 @@
+"""Wall time per simulated second of the coupled NC axis (NCAxis.ssp: valve,
+axis, guide; 8 s, 1 ms communication step) in each engine:
+
+- fmpy master (scripts/nc_axis_fmpy.py), Gauss-Seidel and Jacobi
+- libcosim (scripts/nc_axis_libcosim.py, loads the SSP itself)
+- the Rust demo (`viewer demo`, through the FMI ABI with the `fmi` crate; its
+  own timing of the coupled loop, which also records the three FMUs to Rerun)
+- the dask sweep, per point and in throughput over a 2-worker LocalCluster
+
+Best of three for the Python engines; ratios are to the Rust demo.
+
+    .venv/bin/python benches/bench_cosim.py
+"""
+
+import os
+import pathlib
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "scripts"))
+import nc_axis_fmpy  # noqa: E402
+import nc_axis_libcosim  # noqa: E402
+import nc_axis_sweep  # noqa: E402
+
+STOP = 8.0
+
+
+def best(f, n=3):
+    runs = []
+    for _ in range(n):
+        t = time.perf_counter()
+        f()
+        runs.append(time.perf_counter() - t)
+    return min(runs)
+
+
+def rust_demo():
+    target = os.environ.get("CARGO_TARGET_DIR", str(REPO / "target"))
+    viewer = pathlib.Path(target) / "release" / "viewer"
+    with tempfile.TemporaryDirectory() as d:
+        r = subprocess.run([str(viewer), "demo", "--out", d, "--no-open"], capture_output=True, text=True,
+                           check=True, env={**os.environ, "HYDROSERVO_FMU_DIR": str(REPO / "target" / "fmu")})
+    m = re.search(r"wall time ([0-9.]+) s for ([0-9.]+) s simulated", r.stdout)
+    return float(m.group(1))
+
+
+def main():
+    rows = {
+        "Rust demo (fmi crate, Gauss-Seidel, recording)": rust_demo(),
+        "fmpy master, Gauss-Seidel": best(lambda: nc_axis_fmpy.run(1e-3, STOP)),
+        "fmpy master, Jacobi": best(lambda: nc_axis_fmpy.run(1e-3, STOP, jacobi=True)),
+        "libcosim (libcosimpy 0.0.6, Jacobi)": best(lambda: nc_axis_libcosim.run(1e-3, STOP)),
+    }
+    points = nc_axis_sweep.grid({"axis.K_v": [10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0]})
+    t = time.perf_counter()
+    nc_axis_sweep.run_sweep(points, stop=STOP, show_progress=False)
+    sweep = time.perf_counter() - t
+    rows["dask sweep, 8 points on 2 workers (per point, incl. cluster start)"] = sweep / len(points)
+    ref = rows["Rust demo (fmi crate, Gauss-Seidel, recording)"]
+    print(f"coupled NC axis, {STOP:g} s simulated at 1 ms")
+    for name, wall in rows.items():
+        print(f"  {name:70s} {wall / STOP * 1e3:7.1f} ms per simulated second"
+              f"  ({STOP / wall:5.1f}x real time, {wall / ref:4.2f}x the Rust demo)")
+
+
+if __name__ == "__main__":
+    main()
