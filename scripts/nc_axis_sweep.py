@@ -147,6 +147,8 @@ def run_sweep(points, ssp=nc_axis_fmpy.SSP, stop=8.0, h=1e-3, scheduler=None, n_
             progress(futures)
             print()
         results = client.gather(futures)
+        # teardown: each worker frees its master (the cluster may be someone else's)
+        client.unregister_worker_plugin(MasterPlugin.name)
     finally:
         client.close()
         if cluster is not None:

@@ -70,3 +70,19 @@ def test_results_written_as_csv_parquet_and_png(sweep, tmp_path):
     assert list(pq.columns) == list(df.columns) and len(pq) == 8
     data = png.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20_000
+
+
+def test_a_sweep_runs_on_a_cluster_given_by_its_scheduler_address():
+    from distributed import LocalCluster
+
+    points = nc_axis_sweep.grid({"axis.K_v": [15.0, 25.0]})
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        df = nc_axis_sweep.run_sweep(points, SSP, 2.0, 1e-3, scheduler=cluster.scheduler_address,
+                                     show_progress=False)
+        # the cluster is the caller's: still up after the sweep
+        assert cluster.status.name == "running"
+    serial = nc_axis_sweep.run_serial(points, SSP, 2.0, 1e-3)
+    assert list(df["worker_run"]) == [1, 2]
+    for (_, row), ref in zip(df.iterrows(), serial):
+        assert row["cruise_following_error"] == pytest.approx(ref["cruise_following_error"], rel=1e-12)
