@@ -12,11 +12,16 @@ the worker plugin, so a real cluster needs only fmpy/numpy installed.
     # on a running cluster
     .venv/bin/python scripts/nc_axis_sweep.py --scheduler tcp://10.0.0.5:8786 ...
 
+    # tolerance study: 32 Latin-hypercube samples within +-10 % / +-40 % of nominal
+    .venv/bin/python scripts/nc_axis_sweep.py --tol axis.bulk_modulus=10% \\
+        --tol valve.i_coercive=40% --samples 32 --out tolerance
+
 `--param NAME=v1,v2,...` sweeps a start value (component.variable, SI units);
 several --param give the full grid. `supply` is the supply pressure: it sets
 the valve's p_S and the axis's initial chamber pressure p_init = p_S/2
-together. Tolerance studies: `--param valve.i_coercive=0.3e-3,0.5e-3,0.7e-3`,
-`--param axis.bulk_modulus=1.0e9,1.4e9,1.8e9`, ...
+together. `--tol NAME=10%` draws the points instead, uniformly within the
+tolerance around the SSP's nominal value (valve hysteresis `valve.i_coercive`,
+`axis.bulk_modulus`, `supply`, ...); the plot is then a histogram per metric.
 
 Per point (the metrics of `cargo run -p viewer -- demo`): cruise following
 error, final position error, positioning time, overshoot, film range, table
@@ -122,6 +127,34 @@ def grid(params):
     return [dict(zip(names, combo)) for combo in itertools.product(*(params[n] for n in names))]
 
 
+def nominal(system, name):
+    """The SSP's value of a (pseudo-)parameter: its binding, else the FMU's start."""
+    comp, _, var = ("valve", "", "p_S") if name == "supply" else name.partition(".")
+    if comp not in system.components:
+        raise ssp_system.CouplingError(f"{name}: no component '{comp}' in {system.path.name}")
+    c = system.components[comp]
+    if var not in c.parameters:
+        try:
+            c.variable(var)
+        except KeyError:
+            raise ssp_system.CouplingError(f"{name}: {c.source} has no variable '{var}'") from None
+    return float(c.parameters.get(var, c.variable(var).start))
+
+
+def tolerance_points(system, tolerances, n, seed=0):
+    """A tolerance study: {"axis.bulk_modulus": 0.1, ...} (relative half-widths)
+    -> n points, each parameter uniform in nominal*(1 +- tol) by Latin hypercube
+    sampling (its range cut into n strata, one sample in each, the strata
+    shuffled independently per parameter; seeded, so reproducible)."""
+    rng = np.random.default_rng(seed)
+    cols = {}
+    for name, tol in tolerances.items():
+        x0 = nominal(system, name)
+        u = (rng.permutation(n) + rng.random(n)) / n
+        cols[name] = x0 * (1.0 + tol * (2.0 * u - 1.0))
+    return [{k: float(v[i]) for k, v in cols.items()} for i in range(n)]
+
+
 def run_sweep(points, ssp=nc_axis_fmpy.SSP, stop=8.0, h=1e-3, scheduler=None, n_workers=2,
               show_progress=True):
     """Run `points` on dask; returns a pandas DataFrame (one row per point, in
@@ -169,9 +202,16 @@ def run_serial(points, ssp=nc_axis_fmpy.SSP, stop=8.0, h=1e-3):
     return out
 
 
-def write(df, out, params):
-    """<out>.csv, <out>.parquet and <out>.png (metrics over the first swept
-    parameter, one line per value of the others)."""
+PANELS = [("cruise_following_error", 1e6, "cruise following error [um]"),
+          ("final_position_error", 1e6, "final position error under the cut [um]"),
+          ("film_min", 1e6, "minimum film thickness [um]"),
+          ("straightness_max", 1e6, "table straightness error [um]")]
+
+
+def write(df, out, params, tolerance=False):
+    """<out>.csv, <out>.parquet and <out>.png: for a grid, the metrics over the
+    first swept parameter, one line per value of the others; for a tolerance
+    study (`tolerance=True`), their histograms."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -181,12 +221,21 @@ def write(df, out, params):
     df.to_csv(out.with_suffix(".csv"), index=False)
     df.to_parquet(out.with_suffix(".parquet"), index=False)
     names = list(params)
-    xname, others = names[0], names[1:]
-    panels = [("cruise_following_error", 1e6, "cruise following error [um]"),
-              ("final_position_error", 1e6, "final position error under the cut [um]"),
-              ("film_min", 1e6, "minimum film thickness [um]"),
-              ("straightness_max", 1e6, "table straightness error [um]")]
     fig, axes = plt.subplots(2, 2, figsize=(10, 7), constrained_layout=True)
+    if tolerance:
+        for ax, (col, scale, title) in zip(axes.flat, PANELS):
+            ax.hist(df[col] * scale, bins=max(5, len(df) // 4), color="tab:blue", alpha=0.8)
+            ax.set_title(title)
+            ax.set_ylabel("samples")
+            ax.grid(True, alpha=0.3)
+            ax.ticklabel_format(axis="x", useOffset=False)
+        tols = ", ".join(f"{n} +-{params[n] * 100:g} %" for n in names)
+        fig.suptitle(f"NC axis tolerance study ({len(df)} samples: {tols})")
+        fig.savefig(out.with_suffix(".png"), dpi=110)
+        plt.close(fig)
+        return [out.with_suffix(s) for s in (".csv", ".parquet", ".png")]
+    xname, others = names[0], names[1:]
+    panels = PANELS
     groups = df.groupby(others) if others else [((), df)]
     for key, g in groups:
         key = key if isinstance(key, tuple) else (key,)
@@ -213,9 +262,23 @@ def parse_param(spec):
     return name.strip(), [float(v) for v in values.split(",")]
 
 
+def parse_tol(spec):
+    name, _, value = spec.partition("=")
+    value = value.strip()
+    try:
+        tol = float(value[:-1]) / 100 if value.endswith("%") else float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--tol {spec}: expected NAME=10% or NAME=0.1") from None
+    return name.strip(), tol
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--param", type=parse_param, action="append", required=True)
+    ap.add_argument("--param", type=parse_param, action="append", help="grid: NAME=v1,v2,...")
+    ap.add_argument("--tol", type=parse_tol, action="append",
+                    help="tolerance study: NAME=10%% (uniform in nominal +-10 %%, Latin hypercube)")
+    ap.add_argument("--samples", type=int, default=16, help="tolerance study: number of samples")
+    ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--ssp", default=str(nc_axis_fmpy.SSP))
     ap.add_argument("--stop", type=float, default=8.0)
     ap.add_argument("--step", type=float, default=1e-3)
@@ -223,9 +286,16 @@ def main(argv=None):
     ap.add_argument("--workers", type=int, default=2, help="LocalCluster size")
     ap.add_argument("--out", default="sweep")
     a = ap.parse_args(argv)
-    params = dict(a.param)
-    df = run_sweep(grid(params), a.ssp, a.stop, a.step, a.scheduler, a.workers)
-    for p in write(df, a.out, params):
+    if bool(a.param) == bool(a.tol):
+        ap.error("give either --param (a grid) or --tol (a tolerance study)")
+    if a.param:
+        params = dict(a.param)
+        points = grid(params)
+    else:
+        params = dict(a.tol)
+        points = tolerance_points(ssp_system.load(a.ssp), params, a.samples, a.seed)
+    df = run_sweep(points, a.ssp, a.stop, a.step, a.scheduler, a.workers)
+    for p in write(df, a.out, params, tolerance=bool(a.tol)):
         print("wrote", p)
     print(df[list(params) + METRICS].to_string(index=False))
 

@@ -86,3 +86,37 @@ def test_a_sweep_runs_on_a_cluster_given_by_its_scheduler_address():
     assert list(df["worker_run"]) == [1, 2]
     for (_, row), ref in zip(df.iterrows(), serial):
         assert row["cruise_following_error"] == pytest.approx(ref["cruise_following_error"], rel=1e-12)
+
+
+def test_tolerance_study_samples_a_latin_hypercube_around_the_ssp_nominal():
+    import ssp_system
+
+    system = ssp_system.load(SSP)
+    tol = {"valve.dither_amplitude": 0.2, "axis.bulk_modulus": 0.1}
+    pts = nc_axis_sweep.tolerance_points(system, tol, 8, seed=3)
+    assert pts == nc_axis_sweep.tolerance_points(system, tol, 8, seed=3)  # reproducible
+    # nominal: the SSP's binding (3 mA dither), else the FMU's start (1.4 GPa)
+    for name, x0 in (("valve.dither_amplitude", 3e-3), ("axis.bulk_modulus", 1.4e9)):
+        assert nc_axis_sweep.nominal(system, name) == pytest.approx(x0)
+        u = np.array([(p[name] / x0 - 1) / tol[name] for p in pts])  # in [-1, 1]
+        assert np.all(np.abs(u) <= 1)
+        # one sample in each of the 8 strata
+        assert sorted(np.floor((u + 1) / 2 * 8).astype(int)) == list(range(8))
+    with pytest.raises(ssp_system.CouplingError, match="no variable 'bulk'"):
+        nc_axis_sweep.nominal(system, "axis.bulk")
+
+
+def test_tolerance_study_on_dask_shows_which_tolerance_matters(tmp_path):
+    import ssp_system
+
+    system = ssp_system.load(SSP)
+    tol = {"supply": 0.1, "axis.bulk_modulus": 0.2}
+    pts = nc_axis_sweep.tolerance_points(system, tol, 8, seed=1)
+    df = nc_axis_sweep.run_sweep(pts, SSP, 2.0, 1e-3, n_workers=2, show_progress=False)
+    # the cruise following error goes with 1/sqrt(p_S) (valve flow gain) and not
+    # with the oil's bulk modulus (a steady cruise does not compress the oil)
+    k = df["cruise_following_error"] * np.sqrt(df["supply"])
+    assert np.ptp(k) < 0.02 * k.mean(), k.to_numpy()
+    assert np.ptp(df["cruise_following_error"]) > 0.05 * df["cruise_following_error"].mean()
+    png = nc_axis_sweep.write(df, tmp_path / "tol", tol, tolerance=True)[2]
+    assert png.stat().st_size > 20_000
