@@ -166,10 +166,48 @@ impl Var {
     }
 }
 
+/// Descriptions of the recording options every model has (`@recording` rows).
+pub const RERUN_RECORDING_DOC: &str = "Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer";
+pub const RERUN_RECORDING_ID_DOC: &str = "Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together";
+pub const RERUN_ENTITY_ROOT_DOC: &str = "Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other; with a prefix the instance sends no blueprint of its own";
+
 /// Builds a variable table: a `#[repr(u32)]` enum of value references and the
 /// `&[Var]` table whose row `i` has value reference `i`.
+///
+/// The pseudo-row `@recording "/valve",` stands for the three String
+/// parameters of the Rerun logging layer (`rerun_recording`,
+/// `rerun_recording_id`, `rerun_entity_root`, entity paths under
+/// `/valve/options/`), the same in every model.
 #[macro_export]
 macro_rules! variable_table {
+    ($(#[$m:meta])* $enum:ident, $table:ident;
+     $( $id:ident { $($field:ident : $val:expr),* $(,)? } ),* ,
+     @recording $prefix:literal,
+     $( $id2:ident { $($field2:ident : $val2:expr),* $(,)? } ),* $(,)?) => {
+        $crate::variable_table! {
+            $(#[$m])* $enum, $table;
+            $( $id { $($field: $val),* }, )*
+            rerun_recording { name: "rerun_recording",
+                causality: $crate::variables::Causality::Parameter,
+                variability: $crate::variables::Variability::Fixed,
+                start: $crate::variables::Start::Str(""),
+                description: $crate::variables::RERUN_RECORDING_DOC,
+                entity: concat!($prefix, "/options/rerun_recording") },
+            rerun_recording_id { name: "rerun_recording_id",
+                causality: $crate::variables::Causality::Parameter,
+                variability: $crate::variables::Variability::Fixed,
+                start: $crate::variables::Start::Str(""),
+                description: $crate::variables::RERUN_RECORDING_ID_DOC,
+                entity: concat!($prefix, "/options/rerun_recording_id") },
+            rerun_entity_root { name: "rerun_entity_root",
+                causality: $crate::variables::Causality::Parameter,
+                variability: $crate::variables::Variability::Fixed,
+                start: $crate::variables::Start::Str(""),
+                description: $crate::variables::RERUN_ENTITY_ROOT_DOC,
+                entity: concat!($prefix, "/options/rerun_entity_root") },
+            $( $id2 { $($field2: $val2),* }, )*
+        }
+    };
     ($(#[$m:meta])* $enum:ident, $table:ident;
      $( $id:ident { $($field:ident : $val:expr),* $(,)? } ),* $(,)?) => {
         $(#[$m])*

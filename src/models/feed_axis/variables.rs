@@ -46,12 +46,7 @@ variable_table! {
     // ---- fixed parameters: options
     use_profile { name: "use_profile", causality: Parameter, variability: Fixed, start: Start::Bool(true),
         description: "true: the built-in trapezoidal move from x0 to x_target is the position reference; false: the input x_cmd is", entity: "/axis/options/use_profile" },
-    rerun_recording { name: "rerun_recording", causality: Parameter, variability: Fixed, start: Start::Str(""),
-        description: "Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer", entity: "/axis/options/rerun_recording" },
-    rerun_recording_id { name: "rerun_recording_id", causality: Parameter, variability: Fixed, start: Start::Str(""),
-        description: "Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together", entity: "/axis/options/rerun_recording_id" },
-    rerun_entity_root { name: "rerun_entity_root", causality: Parameter, variability: Fixed, start: Start::Str(""),
-        description: "Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other; with a prefix the instance sends no blueprint of its own", entity: "/axis/options/rerun_entity_root" },
+    @recording "/axis",
     rel_tol { name: "rel_tol", causality: Parameter, variability: Fixed, start: Start::Real(1e-6), unit: "",
         min: Some(1e-12), max: Some(1e-1), positive: true,
         description: "Relative tolerance of the internal Rosenbrock (RODAS4) integrator", entity: "/axis/options/rel_tol" },

@@ -57,12 +57,7 @@ variable_table! {
     waviness_wavelength_2 { name: "waviness_wavelength_2", causality: Parameter, variability: Fixed, start: Start::Real(5.0e-3), unit: "m", display_unit: "mm",
         max: Some(100.0), positive: true,
         description: "Wavelength lambda2 of the second waviness component", entity: "/guide/waviness/lambda2" },
-    rerun_recording { name: "rerun_recording", causality: Parameter, variability: Fixed, start: Start::Str(""),
-        description: "Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer", entity: "/guide/options/rerun_recording" },
-    rerun_recording_id { name: "rerun_recording_id", causality: Parameter, variability: Fixed, start: Start::Str(""),
-        description: "Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together", entity: "/guide/options/rerun_recording_id" },
-    rerun_entity_root { name: "rerun_entity_root", causality: Parameter, variability: Fixed, start: Start::Str(""),
-        description: "Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other; with a prefix the instance sends no blueprint of its own", entity: "/guide/options/rerun_entity_root" },
+    @recording "/guide",
     rel_tol { name: "rel_tol", causality: Parameter, variability: Fixed, start: Start::Real(1e-6), unit: "", min: Some(1e-12), max: Some(1e-1), positive: true,
         description: "Relative tolerance of the internal Rosenbrock (RODAS4) integrator", entity: "/guide/options/rel_tol" },
     // ---- Table 1

@@ -41,12 +41,7 @@ variable_table! {
     // ---- fixed parameters: options
     compressible { name: "compressible", causality: Parameter, variability: Fixed, start: Start::Bool(false),
         description: "Oil compressibility in the two nozzle chambers (false = the paper's incompressible assumption)", entity: "/valve/options/compressible" },
-    rerun_recording { name: "rerun_recording", causality: Parameter, variability: Fixed, start: Start::Str(""),
-        description: "Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer", entity: "/valve/options/rerun_recording" },
-    rerun_recording_id { name: "rerun_recording_id", causality: Parameter, variability: Fixed, start: Start::Str(""),
-        description: "Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together", entity: "/valve/options/rerun_recording_id" },
-    rerun_entity_root { name: "rerun_entity_root", causality: Parameter, variability: Fixed, start: Start::Str(""),
-        description: "Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other; with a prefix the instance sends no blueprint of its own", entity: "/valve/options/rerun_entity_root" },
+    @recording "/valve",
     rel_tol { name: "rel_tol", causality: Parameter, variability: Fixed, start: Start::Real(1e-6), unit: "",
         min: Some(1e-12), max: Some(1e-1), positive: true,
         description: "Relative tolerance of the internal Rosenbrock (RODAS4) integrator", entity: "/valve/options/rel_tol" },
