@@ -493,6 +493,24 @@ impl Rodas4 {
         }
     }
 
+    /// [`integrate`](Self::integrate) on a model's plain state array: `x` is
+    /// advanced from `t0` to `t1` in place, and left untouched on failure (so
+    /// a failed communication step loses nothing).
+    pub fn advance<const N: usize, S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        opts: &SolverOptions<N>,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64; N],
+    ) -> Result<(), String> {
+        let mut v = SVector::<f64, N>::from_column_slice(x);
+        self.integrate(sys, opts, t0, t1, &mut v)
+            .map_err(|e| e.to_string())?;
+        x.copy_from_slice(v.as_slice());
+        Ok(())
+    }
+
     /// Integrate from t0 to t1 (t1 > t0) in place; lands exactly on t1 (last
     /// step shortened, but remember the un-shortened proposal in h_next so
     /// the next call does not restart small). Returns Ok or an error leaving

@@ -238,19 +238,18 @@ impl Model for FeedAxis {
         self.cmd_prev = Some((t, u.x_cmd));
         let f_input = u.f_cut;
         let opts = self.options();
-        let mut x = self.state();
         // the built-in cut switches exactly at t_cut_step, also inside a step
+        // (integrated on a copy: a failure leaves the state at t)
+        let mut x = self.x;
         let mut t0 = t;
         let switch = self.params.cut_switch_within(t, t + h);
         for t1 in switch.into_iter().chain([t + h]) {
             u.f_cut = self.params.cut_force(f_input, t0);
             let ode = AxisOde { p: &self.params, u };
-            self.solver
-                .integrate(&ode, &opts, t0, t1, &mut x)
-                .map_err(|e| e.to_string())?;
+            self.solver.advance(&ode, &opts, t0, t1, &mut x)?;
             t0 = t1;
         }
-        self.x.copy_from_slice(x.as_slice());
+        self.x = x;
         self.report_events(store, t + h, events);
         Ok(())
     }

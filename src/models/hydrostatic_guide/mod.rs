@@ -282,11 +282,7 @@ impl Model for HydrostaticGuide {
         self.x_prev = Some((t, u.x_table));
         let opts = self.options();
         let ode = GuideOde { p: &self.params, u };
-        let mut x = self.state();
-        self.solver
-            .integrate(&ode, &opts, t, t + h, &mut x)
-            .map_err(|e| e.to_string())?;
-        self.x.copy_from_slice(x.as_slice());
+        self.solver.advance(&ode, &opts, t, t + h, &mut self.x)?;
         self.report_events(&u, t + h, events);
         Ok(())
     }
