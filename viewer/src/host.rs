@@ -22,16 +22,22 @@ pub enum Param {
     Str(String),
 }
 
-/// Where `cargo run --release -p fmu` puts the FMUs.
+/// Where `cargo run --release -p fmu` puts the FMUs: `$HYDROSERVO_FMU_DIR`,
+/// else `target/fmu` under the working directory when it holds FMUs (so a
+/// binary built from another checkout into a shared target directory still
+/// uses this checkout's FMUs), else the one of the checkout this was built in.
 pub fn fmu_dir() -> PathBuf {
-    std::env::var("HYDROSERVO_FMU_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| {
-            Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("..")
-                .join("target")
-                .join("fmu")
-        })
+    if let Ok(d) = std::env::var("HYDROSERVO_FMU_DIR") {
+        return PathBuf::from(d);
+    }
+    let local = Path::new("target").join("fmu");
+    if local.join("ServoValve.fmu").exists() {
+        return local;
+    }
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("target")
+        .join("fmu")
 }
 
 fn e(x: impl std::fmt::Debug) -> String {
