@@ -118,7 +118,7 @@ impl Recorder {
                 model,
                 instance,
                 &series,
-                schematic::legend(model),
+                (schematic::legend(model), schematic::legend_anchor(model)),
                 placement,
             )?;
             Ok(Recorder {

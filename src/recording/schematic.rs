@@ -27,12 +27,20 @@ pub struct Arrow {
     pub label: String,
 }
 
+/// A free-standing text (drawn centred under `at`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Note {
+    pub at: [f32; 2],
+    pub text: String,
+}
+
 /// One frame of a schematic.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scene {
     pub rects: Vec<Rect>,
     pub lines: Vec<Line>,
     pub arrows: Vec<Arrow>,
+    pub notes: Vec<Note>,
 }
 
 /// Static legend text shown with the schematic (the exaggeration scales).
@@ -40,8 +48,17 @@ pub fn legend(model: &str) -> &'static str {
     match model {
         "ServoValve" => "ServoValve schematic (mm). Flapper displacement ×300, armature rotation ×300, spool displacement ×30; nozzle colour = back pressure (blue 0 → red p_S); arrows = port flows (10 mm = 10 L/min).",
         "HydrostaticGuide" => "HydrostaticGuide schematic (mm). Heights ×200 (100 µm film = 20 mm), guide waviness and straight-surface height ×200, spool ×20; arrows = port and film flows (10 mm = 10 cm³/s).",
-        "FeedAxis" => "FeedAxis schematic (mm). Positions ×400 (the 0.5 m stroke = 200 mm); chamber colour = pressure (blue 0 → red 70 kgf/cm²); arrows = valve flows (10 mm = 10 L/min).",
+        "FeedAxis" => "FeedAxis schematic (mm). Positions ×0.4 (the 0.5 m stroke = 200 mm); chamber colour = pressure (blue 0 → red 70 kgf/cm²); arrows = valve flows (10 mm = 10 L/min).",
         _ => "",
+    }
+}
+
+/// Where the short scale note sits in each schematic (inside its ready
+/// layout's visual bounds, top left) [mm].
+pub fn legend_anchor(model: &str) -> [f32; 2] {
+    match model {
+        "FeedAxis" => [-60.0, -66.0],
+        _ => [-95.0, -60.0],
     }
 }
 
@@ -70,6 +87,13 @@ fn line(points: &[[f64; 2]], color: [u8; 4]) -> Line {
     Line {
         points: points.iter().map(|p| [p[0] as f32, p[1] as f32]).collect(),
         color,
+    }
+}
+
+fn note(at: [f64; 2], text: impl Into<String>) -> Note {
+    Note {
+        at: [at[0] as f32, at[1] as f32],
+        text: text.into(),
     }
 }
 
@@ -273,12 +297,12 @@ pub fn axis(v: &dyn Fn(&str) -> f64) -> Scene {
     s.rects.push(rect([piston, 0.0], [2.5, 10.0], STEEL, ""));
     // rod and table
     s.lines.push(line(&[[piston, 0.0], [piston, 22.0]], STEEL));
-    s.rects.push(rect(
-        [piston, 30.0],
-        [40.0, 8.0],
-        STEEL,
+    s.rects.push(rect([piston, 30.0], [40.0, 8.0], STEEL, ""));
+    // the table's state above it (a label under the box would cover the cylinder)
+    s.notes.push(note(
+        [piston, 50.0],
         format!(
-            "table x {:.2} mm, v {:.2} mm/s, error {:.1} um",
+            "x {:.2} mm  v {:.2} mm/s  error {:.1} um",
             v("x_table") * 1e3,
             v("v_table") * 1e3,
             v("following_error") * 1e6
@@ -344,5 +368,30 @@ mod tests {
         };
         assert_eq!(spool(&a), Some(0.0));
         assert!((spool(&b).unwrap_or(0.0) - 3.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn axis_schematic_moves_the_table_at_its_scale_and_colours_pressure() {
+        let at = |x: f64, pa: f64| {
+            move |n: &str| match n {
+                "stroke" => 0.5,
+                "x_table" => x,
+                "p_A" => pa,
+                "p_B" => 35.0 * 98066.5,
+                "Q_A" => 1e-3 / 60.0,
+                _ => 0.0,
+            }
+        };
+        let table = |s: &Scene| s.rects[4].center[0];
+        let (a, b) = (axis(&at(0.25, 0.0)), axis(&at(0.30, 70.0 * 98066.5)));
+        // ×0.4: a 50 mm move is 20 mm on the canvas, and the note follows it
+        assert!((table(&b) - table(&a) - 20.0).abs() < 1e-3);
+        assert!((b.notes[0].at[0] - a.notes[0].at[0] - 20.0).abs() < 1e-3);
+        assert!(b.notes[0].text.starts_with("x 300.00 mm"));
+        // chamber A: blue at 0, red at 70 kgf/cm²
+        let (ca, cb) = (a.rects[1].color, b.rects[1].color);
+        assert!(ca[2] > ca[0] && cb[0] > cb[2], "{ca:?} {cb:?}");
+        // 1 L/min into A: a 1 mm arrow
+        assert!((a.arrows[0].vector[1] - 1.0).abs() < 1e-4);
     }
 }

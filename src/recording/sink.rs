@@ -72,7 +72,7 @@ impl RerunSink {
         model: &'static str,
         instance: &str,
         series: &[(u32, f64, Series)],
-        legend: &str,
+        (legend, anchor): (&str, [f32; 2]),
         placement: &super::Placement,
     ) -> Result<Self, String> {
         let prefix = placement.entity_root.trim_end_matches('/').to_string();
@@ -163,7 +163,7 @@ impl RerunSink {
             stream
                 .log_static(
                     format!("{root}/schematic/scale"),
-                    &Points2D::new([(-95.0f32, -60.0f32)])
+                    &Points2D::new([(anchor[0], anchor[1])])
                         .with_labels([short])
                         .with_radii([0.1f32]),
                 )
@@ -347,6 +347,17 @@ impl Layout {
             .map_err(err)?;
         rec.send_columns(format!("{}/schematic/flows", self.root), [times()], cols)
             .map_err(err)?;
+        let notes: Vec<_> = scenes.iter().flat_map(|(_, s)| s.notes.iter()).collect();
+        if !notes.is_empty() {
+            let cols = Points2D::update_fields()
+                .with_positions(notes.iter().map(|n| flip(n.at)))
+                .with_labels(notes.iter().map(|n| n.text.as_str()))
+                .with_radii(notes.iter().map(|_| 0.1f32))
+                .columns(scenes.iter().map(|(_, s)| s.notes.len()))
+                .map_err(err)?;
+            rec.send_columns(format!("{}/schematic/notes", self.root), [times()], cols)
+                .map_err(err)?;
+        }
         Ok(())
     }
 }

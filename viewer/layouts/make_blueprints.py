@@ -73,8 +73,35 @@ def guide():
     )
 
 
+def axis():
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Vertical(
+                rrb.Spatial2DView(name="schematic", origin="/axis/schematic",
+                                  visual_bounds=rrb.VisualBounds2D(x_range=(-165, 165), y_range=(-72, 32))),
+                rrb.Tabs(rrb.TextLogView(name="FMI calls", origin="/fmi/calls"),
+                         rrb.TextLogView(name="events", origin="/events"),
+                         rrb.TextDocumentView(name="legend", origin="/axis/schematic/legend")),
+                row_shares=[3, 2]),
+            rrb.Grid(
+                ts("position [mm]", ["/axis/table/x", "/axis/profile/x_ref"]),
+                ts("following error [um]", ["/axis/controller/following_error"]),
+                ts("velocity [mm/s]", ["/axis/table/v", "/axis/profile/v_ref"]),
+                ts("valve current [mA]", ["/axis/controller/i_cmd"], -22, 22),
+                ts("chamber pressures [kgf/cm2]", ["/axis/cylinder/p_A", "/axis/cylinder/p_B"], -2, 75),
+                ts("valve flows [L/min]", ["/axis/cylinder/Q_A", "/axis/cylinder/Q_B"]),
+                ts("forces [kgf]", ["/axis/table/F_cut", "/axis/table/F_friction", "/axis/cylinder/F_stop"]),
+                ts("guide load [kgf]", ["/axis/guide/F_normal"]),
+                grid_columns=2),
+            column_shares=[2, 3]),
+        rrb.TimePanel(timeline="sim_time", play_state="paused"),
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+    )
+
+
 if __name__ == "__main__":
-    for app, bp in [("ServoValve", valve()), ("HydrostaticGuide", guide())]:
+    for app, bp in [("ServoValve", valve()), ("HydrostaticGuide", guide()), ("FeedAxis", axis())]:
         path = HERE / f"{app}.rbl"
         bp.save(app, str(path))
         print("wrote", path)

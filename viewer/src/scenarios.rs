@@ -544,6 +544,10 @@ const DEMO_WAVINESS: (f64, f64) = (5e-6, 0.02);
 const G0: f64 = 9.806_65;
 
 fn demo(out: &mut Output) -> Result<String, String> {
+    // switching to one FMU's recording in the viewer shows its ready layout
+    for model in ["ServoValve", "FeedAxis", "HydrostaticGuide"] {
+        out.layout(model);
+    }
     let (valve_fmu, axis_fmu, guide_fmu) = (
         Fmu::load("ServoValve")?,
         Fmu::load("FeedAxis")?,
