@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from conftest import FMU_DIR, REPO
-from recording_util import viewer_binary
+from recording_util import read, series, verify, viewer_binary
 
 sys.path.insert(0, str(REPO / "scripts"))
 import nc_axis_fmpy  # noqa: E402
@@ -143,3 +143,21 @@ def test_the_valve_cylinder_pressure_flow_exchange_is_the_stiff_link():
     assert np.abs(x1 - ref["x_table"][::4]).max() < 0.2e-3
     # 15 ms: the chamber pressure swings by tens of bar (oscillating exchange)
     assert ripple[15e-3] > 20e5, ripple
+
+
+def test_the_fmus_record_to_rerun_inside_libcosim(tmp_path):
+    """The logging layer needs nothing from the host: libcosim sets the String
+    parameters from its parameter overrides, the FMUs write their recordings,
+    and those hold what libcosim's own observer saw."""
+    rec = {c: tmp_path / f"{c}.rrd" for c in ("axis", "guide")}
+    r = nc_axis_libcosim.run(H, 0.5, SSP, parameters={f"{c}.rerun_recording": str(p) for c, p in rec.items()})
+    for p in rec.values():
+        code, out = verify(p)
+        assert code == 0, out
+    t, x_mm = series(read(rec["axis"]), "/axis/table/x")
+    x = np.asarray(x_mm) * 1e-3  # recorded in the display unit mm
+    # one row per communication point, the initial point included
+    assert len(t) == len(r["t"]) + 1 and abs(t[-1] - 0.5) < 1e-9
+    assert np.abs(x[1:] - r["x_table"]).max() < 1e-9
+    t, h_um = series(read(rec["guide"]), "/guide/film/H")
+    assert np.abs(np.asarray(h_um)[1:] * 1e-6 - r["H_film"]).max() < 1e-12
