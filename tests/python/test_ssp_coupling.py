@@ -2,13 +2,16 @@
 connection, a unit mismatch, a wrong name or direction, a schema error) stop
 every engine with a clear error before any FMU is stepped."""
 
+import os
 import pathlib
+import subprocess
 import sys
 import zipfile
 
 import pytest
 
 from conftest import FMU_DIR, REPO
+from recording_util import viewer_binary
 
 sys.path.insert(0, str(REPO / "scripts"))
 import nc_axis_fmpy  # noqa: E402
@@ -97,6 +100,21 @@ BROKEN = {
 }
 
 
+# what the Rust demo (viewer/src/ssp.rs) says for each; it checks the SSD
+# itself (not against the schema or the FMUs' units)
+RUST = {
+    "missing connection": "drive the input connector valve.p_A: exactly one must",
+    "unit mismatch at a connector": "unit mismatch: connection axis.p_A -> valve.p_A",
+    "unit mismatch along a connection": "unit mismatch: connection axis.F_normal -> guide.x_table",
+    "undefined unit": "parameter valve.dither_amplitude: unit 'mA' is not defined",
+    "unknown variable": "connection axis.F_normal -> guide.F_ext: 'guide' has no connector 'F_ext'",
+    "output driven as an input": "connection valve.Q_A -> axis.Q_A: valve.Q_A is an input, not an output",
+    "two drivers": "2 connection(s) drive the input connector guide.x_table",
+    "schema violation": "guide.F_ext is an sideways, not an input",
+    "parameter of the wrong type": "FeedAxis instance axis: setting F_cut_step = Bool(true) failed",
+}
+
+
 @pytest.mark.parametrize("case", list(BROKEN))
 def test_a_broken_coupling_stops_every_engine_with_a_clear_error(case, tmp_path):
     edit, message = BROKEN[case]
@@ -111,6 +129,18 @@ def test_a_broken_coupling_stops_every_engine_with_a_clear_error(case, tmp_path)
     with pytest.raises(ssp_system.CouplingError) as e_lc:
         nc_axis_libcosim.run(1e-3, 0.01, ssp)
     assert message in str(e_lc.value)
+    # the Rust demo loads NCAxis.ssp from its FMU directory
+    viewer = viewer_binary()
+    if viewer is None:
+        pytest.fail("viewer binary missing: cargo build --release --workspace")
+    fmu_dir = tmp_path / "fmu"
+    fmu_dir.mkdir()
+    ssp.rename(fmu_dir / "NCAxis.ssp")
+    r = subprocess.run([str(viewer), "demo", "--out", str(tmp_path), "--no-open"], capture_output=True,
+                       text=True, timeout=300, env={**os.environ, "HYDROSERVO_FMU_DIR": str(fmu_dir)})
+    assert r.returncode != 0, r.stdout
+    assert RUST[case] in r.stderr + r.stdout, r.stderr
+    assert not (tmp_path / "demo.rrd").exists()
 
 
 def test_a_missing_archive_is_named(tmp_path):

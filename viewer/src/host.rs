@@ -12,10 +12,13 @@ use std::path::{Path, PathBuf};
 pub struct Fmu {
     import: Fmi2Import,
     vrs: HashMap<String, u32>,
+    /// Causality of each variable as the XML writes it ("input", "output", …).
+    causality: HashMap<String, String>,
     pub model: String,
 }
 
 /// A value to set before initialisation.
+#[derive(Clone, Debug)]
 pub enum Param {
     Real(f64),
     Bool(bool),
@@ -46,24 +49,39 @@ fn e(x: impl std::fmt::Debug) -> String {
 
 impl Fmu {
     pub fn load(model: &str) -> Result<Fmu, String> {
-        let path = fmu_dir().join(format!("{model}.fmu"));
+        Self::load_path(&fmu_dir().join(format!("{model}.fmu")), model)
+    }
+
+    /// Import the FMU file at `path` (its model is `model`).
+    pub fn load_path(path: &Path, model: &str) -> Result<Fmu, String> {
         if !path.exists() {
             return Err(format!(
                 "{} not found: run `cargo run --release -p fmu` first",
                 path.display()
             ));
         }
-        let import: Fmi2Import = fmi::import::from_path(&path).map_err(e)?;
+        let import: Fmi2Import = fmi::import::from_path(path).map_err(e)?;
         let vrs = import
             .model_description()
             .get_model_variables()
             .map(|v| (v.name.clone(), v.value_reference))
             .collect();
+        let causality = import
+            .model_description()
+            .get_model_variables()
+            .map(|v| (v.name.clone(), v.causality.to_string()))
+            .collect();
         Ok(Fmu {
             import,
             vrs,
+            causality,
             model: model.to_string(),
         })
+    }
+
+    /// The causality of `name` ("input", "output", "parameter", …).
+    pub fn causality(&self, name: &str) -> Option<&str> {
+        self.causality.get(name).map(String::as_str)
     }
 
     pub fn vr(&self, name: &str) -> Result<u32, String> {
@@ -84,18 +102,20 @@ impl Fmu {
         FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, Some(stop)).map_err(e)?;
         for (k, v) in params {
             let vr = self.vr(k)?;
-            match v {
-                Param::Real(x) => {
-                    inst.set_real(&[vr], &[*x]).map_err(e)?;
-                }
-                Param::Bool(b) => {
-                    inst.set_boolean(&[vr], &[i32::from(*b)]).map_err(e)?;
-                }
+            let set = match v {
+                Param::Real(x) => inst.set_real(&[vr], &[*x]).map(|_| ()),
+                Param::Bool(b) => inst.set_boolean(&[vr], &[i32::from(*b)]).map(|_| ()),
                 Param::Str(s) => {
                     let c = CString::new(s.as_str()).map_err(e)?;
-                    inst.set_string(&[vr], &[c]).map_err(e)?;
+                    inst.set_string(&[vr], &[c]).map(|_| ())
                 }
-            }
+            };
+            set.map_err(|err| {
+                format!(
+                    "{} instance {name}: setting {k} = {v:?} failed ({err:?}; the FMU's log says why)",
+                    self.model
+                )
+            })?;
         }
         FmiInstance::exit_initialization_mode(&mut inst).map_err(e)?;
         Ok(Instance {

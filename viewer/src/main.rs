@@ -6,10 +6,12 @@
 //! viewer when one is available (and a display is), otherwise prints the
 //! command. `list` shows the scenarios.
 
+mod demo;
 mod host;
 mod measure;
 mod out;
 mod scenarios;
+mod ssp;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

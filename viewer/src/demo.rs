@@ -1,0 +1,228 @@
+//! The main job's demo: the NC feed axis of `target/fmu/NCAxis.ssp` —
+//! ServoValve → FeedAxis → HydrostaticGuide — run through the FMI ABI with a
+//! fixed-step Gauss-Seidel master in the SSD's component order. Couplings,
+//! parameters and the default experiment come from the SSP, the file the fmpy
+//! and libcosim runs load; every FMU instance records itself and the demo
+//! adds an overview recording and prints a summary.
+
+use crate::host::{fmu_dir, Fmu, Instance, Param};
+use crate::out::Output;
+use crate::ssp;
+use rerun::blueprint::{Blueprint, Grid, TimePanel, TimeSeriesView};
+
+/// The overview's series: (entity, component, variable, display factor).
+const SERIES: [(&str, &str, &str, f64); 6] = [
+    ("x_table", "axis", "x_table", 1e3),
+    ("x_ref", "axis", "x_ref", 1e3),
+    ("following_error", "axis", "following_error", 1e6),
+    ("i_cmd", "axis", "i_cmd", 1e3),
+    ("H_film", "guide", "H_film", 1e6),
+    ("straightness_error", "guide", "straightness_error", 1e6),
+];
+
+fn overview() -> Blueprint {
+    Blueprint::new(
+        Grid::new([
+            TimeSeriesView::new("position [mm]")
+                .with_contents(["/demo/x_table", "/demo/x_ref"])
+                .into(),
+            TimeSeriesView::new("following error [um]")
+                .with_origin("/demo/following_error")
+                .into(),
+            TimeSeriesView::new("valve current [mA]")
+                .with_origin("/demo/i_cmd")
+                .into(),
+            TimeSeriesView::new("film thickness [um]")
+                .with_origin("/demo/H_film")
+                .into(),
+            TimeSeriesView::new("straightness error [um]")
+                .with_origin("/demo/straightness_error")
+                .into(),
+            TimeSeriesView::new("cutting force [N]")
+                .with_origin("/demo/F_cut")
+                .into(),
+        ])
+        .with_grid_columns(2),
+    )
+    .with_time_panel(TimePanel::new().with_timeline("sim_time"))
+}
+
+/// The system, loaded: FMUs imported, instances started with the SSP's
+/// parameters plus a recording each.
+fn start<'f>(
+    sys: &ssp::System,
+    fmus: &'f [Fmu],
+    out: &mut Output,
+) -> Result<Vec<Instance<'f>>, String> {
+    let mut insts = Vec::new();
+    for (c, fmu) in sys.components.iter().zip(fmus) {
+        let mut params: Vec<(&str, Param)> =
+            vec![("rerun_recording", Param::Str(out.part(&c.name)))];
+        params.extend(c.params.iter().map(|(k, v)| (k.as_str(), v.clone())));
+        insts.push(fmu.start(&c.name, &params, sys.stop)?);
+    }
+    Ok(insts)
+}
+
+/// One Gauss-Seidel communication step: each FMU in order takes its inputs
+/// from its partners' latest outputs, then steps.
+fn step(sys: &ssp::System, insts: &mut [Instance], h: f64) -> Result<(), String> {
+    for ci in 0..insts.len() {
+        for c in sys.connections.iter().filter(|c| c.to.0 == ci) {
+            let v = insts[c.from.0].get(&c.from.1)?;
+            insts[ci].set(&c.to.1, v)?;
+        }
+        insts[ci].step(h)?;
+    }
+    Ok(())
+}
+
+pub fn run(out: &mut Output) -> Result<String, String> {
+    // switching to one FMU's recording in the viewer shows its ready layout
+    for model in ["ServoValve", "FeedAxis", "HydrostaticGuide"] {
+        out.layout(model);
+    }
+    let ssp_path = fmu_dir().join("NCAxis.ssp");
+    let tmp = std::env::temp_dir().join(format!("hydroservo-demo-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    let loaded = ssp::load(&ssp_path, &tmp).and_then(|sys| {
+        let fmus = sys
+            .components
+            .iter()
+            .map(|c| Fmu::load_path(&c.fmu, &c.model))
+            .collect::<Result<Vec<_>, _>>()?;
+        sys.check_against(&fmus)?;
+        Ok((sys, fmus))
+    });
+    // the importer has unpacked each FMU: the extracted archives can go
+    let _ = std::fs::remove_dir_all(&tmp);
+    let (sys, fmus) = loaded.map_err(|e| format!("{}: {e}", ssp_path.display()))?;
+    let mut insts = start(&sys, &fmus, out)?;
+    let (axis, guide) = (sys.index("axis")?, sys.index("guide")?);
+    let own = out.viewer_stream("hydroservo-demo", Some(overview()))?;
+
+    let h = sys.step.unwrap_or(1e-3);
+    let n = ((sys.stop - sys.start) / h).round() as usize;
+    let p = |insts: &mut [Instance], ci: usize, name: &str| insts[ci].get(name);
+    let (x0, target, feed) = (
+        p(&mut insts, axis, "x0")?,
+        p(&mut insts, axis, "x_target")?,
+        p(&mut insts, axis, "feed_rate")?,
+    );
+    let (f_cut, t_cut) = (
+        p(&mut insts, axis, "F_cut_step")?,
+        p(&mut insts, axis, "t_cut_step")?,
+    );
+    let waviness = p(&mut insts, guide, "waviness_amplitude")?;
+    let cut_at = |t: f64| {
+        if f_cut != 0.0 && t >= t_cut {
+            f_cut
+        } else {
+            0.0
+        }
+    };
+    let probes: Vec<(usize, &str)> = SERIES
+        .iter()
+        .map(|(_, c, v, _)| Ok((sys.index(c)?, *v)))
+        .collect::<Result<_, String>>()?;
+
+    let wall = std::time::Instant::now();
+    let (mut e_cruise, mut n_cruise) = (0.0, 0);
+    let (mut h_min, mut h_max) = (f64::MAX, f64::MIN);
+    let (mut straight_cruise, mut straight, mut t_straight): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    let mut x_max = f64::MIN;
+    let mut times = Vec::with_capacity(n);
+    let mut rows: Vec<[f64; 6]> = Vec::with_capacity(n);
+    for k in 0..n {
+        let t = sys.start + k as f64 * h;
+        step(&sys, &mut insts, h)?;
+        let mut row = [0.0; 6];
+        for (j, (ci, name)) in probes.iter().enumerate() {
+            row[j] = insts[*ci].get(name)?;
+        }
+        let [x, _, e, _, hf, se] = row;
+        x_max = x_max.max(x);
+        if (p(&mut insts, axis, "v_ref")? - feed).abs() < 1e-9 && cut_at(t) == 0.0 {
+            e_cruise += e;
+            n_cruise += 1;
+        }
+        if t > 0.5 {
+            h_min = h_min.min(hf);
+            h_max = h_max.max(hf);
+            if cut_at(t) == 0.0 {
+                // waviness alone (the table moves over it), before the cut
+                straight_cruise = straight_cruise.max(se.abs());
+            } else if se.abs() > straight {
+                straight = se.abs();
+                t_straight = t + h;
+            }
+        }
+        times.push(t + h);
+        rows.push(row);
+    }
+    let wall = wall.elapsed().as_secs_f64();
+    for (j, (entity, _, _, factor)) in SERIES.iter().enumerate() {
+        let tc = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
+        let cols = rerun::Scalars::new(rows.iter().map(|r| r[j] * factor))
+            .columns_of_unit_batches()
+            .map_err(|e| e.to_string())?;
+        own.send_columns(format!("/demo/{entity}"), [tc], cols)
+            .map_err(|e| e.to_string())?;
+    }
+    let tc = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
+    let cols = rerun::Scalars::new(times.iter().map(|t| cut_at(*t)))
+        .columns_of_unit_batches()
+        .map_err(|e| e.to_string())?;
+    own.send_columns("/demo/F_cut", [tc], cols)
+        .map_err(|e| e.to_string())?;
+    own.flush_blocking().map_err(|e| e.to_string())?;
+    let final_x = p(&mut insts, axis, "x_table")?;
+    for inst in insts {
+        inst.finish()?;
+    }
+
+    let mut s = format!(
+        "NC positioning move {x0:.2} m -> {target:.2} m at {:.0} mm/s, {f_cut:.0} N cutting force from t = {t_cut} s ({})\n",
+        feed * 1e3,
+        ssp_path.file_name().and_then(|f| f.to_str()).unwrap_or("")
+    );
+    // positioning time: from the move's start until the table stays within 10 um
+    // of where it comes to rest (under the cut that is short of the target: the
+    // P loop needs a following error to hold the cutting force against leakage)
+    let settled = rows
+        .iter()
+        .rposition(|r| (r[0] - final_x).abs() > 10e-6)
+        .map_or(sys.start, |k| times[k]);
+    s += &format!(
+        "  positioning time {settled:.3} s (stays within 10 um of its rest position {:.4} mm)\n",
+        final_x * 1e3
+    );
+    s += &format!(
+        "  overshoot {:.2} um; final position error {:.2} um\n",
+        (x_max - target).max(0.0) * 1e6,
+        (target - final_x) * 1e6
+    );
+    if n_cruise > 0 {
+        s += &format!(
+            "  steady following error {:.1} um (cruise, before the cut)\n",
+            e_cruise / n_cruise as f64 * 1e6
+        );
+    }
+    s += &format!(
+        "  film thickness {:.2} .. {:.2} um\n",
+        h_min * 1e6,
+        h_max * 1e6
+    );
+    s += &format!(
+        "  table straightness error over the {:.0} um guide waviness {:.2} um; peak {:.2} um at t = {t_straight:.3} s after the cut's vertical load step",
+        waviness * 1e6,
+        straight_cruise * 1e6,
+        straight * 1e6
+    );
+    s += &format!(
+        "\n  wall time {wall:.2} s for {:.0} s simulated ({:.3} s per simulated second, three FMUs recording)",
+        n as f64 * h,
+        wall / (n as f64 * h)
+    );
+    Ok(s)
+}
