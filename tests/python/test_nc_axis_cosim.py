@@ -84,10 +84,11 @@ def test_engines_give_the_same_trajectory_and_timing(engine, fmpy_gs, request):
 
 
 def test_rust_demo_is_the_same_gauss_seidel_master(rust_demo, fmpy_gs):
-    # both call the same FMUs in the same order with the same parameters; the
-    # Rust host forms t by t += h (fmpy: t0 + k*h): nm at most
+    # both run the SSP's FMUs in the same order with the same parameters, the
+    # same initialisation sweeps and communication points t0 + k*h: the same
+    # numbers, up to the recording's round trip through mm
     dx = np.abs(rust_demo["x_table"] - fmpy_gs["x_table"]).max()
-    assert dx < 1e-7, dx
+    assert dx < 1e-12, dx
     assert "overshoot" in rust_demo["summary"] and "positioning time" in rust_demo["summary"]
 
 

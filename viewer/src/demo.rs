@@ -47,8 +47,10 @@ fn overview() -> Blueprint {
     .with_time_panel(TimePanel::new().with_timeline("sim_time"))
 }
 
-/// The system, loaded: FMUs imported, instances started with the SSP's
-/// parameters plus a recording each.
+/// The system, loaded: FMUs imported, instances initialised with the SSP's
+/// parameters plus a recording each; in initialisation mode two
+/// Gauss-Seidel sweeps over the connections give every FMU its partners'
+/// initial outputs (as the fmpy master does).
 fn start<'f>(
     sys: &ssp::System,
     fmus: &'f [Fmu],
@@ -59,19 +61,33 @@ fn start<'f>(
         let mut params: Vec<(&str, Param)> =
             vec![("rerun_recording", Param::Str(out.part(&c.name)))];
         params.extend(c.params.iter().map(|(k, v)| (k.as_str(), v.clone())));
-        insts.push(fmu.start(&c.name, &params, sys.stop)?);
+        insts.push(fmu.initializing(&c.name, &params, sys.stop)?);
+    }
+    for _ in 0..2 {
+        for ci in 0..insts.len() {
+            propagate(sys, &mut insts, ci)?;
+        }
+    }
+    for inst in &mut insts {
+        inst.exit_initialization()?;
     }
     Ok(insts)
+}
+
+/// Set component `ci`'s connected inputs from its partners' current outputs.
+fn propagate(sys: &ssp::System, insts: &mut [Instance], ci: usize) -> Result<(), String> {
+    for c in sys.connections.iter().filter(|c| c.to.0 == ci) {
+        let v = insts[c.from.0].get(&c.from.1)?;
+        insts[ci].set(&c.to.1, v)?;
+    }
+    Ok(())
 }
 
 /// One Gauss-Seidel communication step: each FMU in order takes its inputs
 /// from its partners' latest outputs, then steps.
 fn step(sys: &ssp::System, insts: &mut [Instance], h: f64) -> Result<(), String> {
     for ci in 0..insts.len() {
-        for c in sys.connections.iter().filter(|c| c.to.0 == ci) {
-            let v = insts[c.from.0].get(&c.from.1)?;
-            insts[ci].set(&c.to.1, v)?;
-        }
+        propagate(sys, insts, ci)?;
         insts[ci].step(h)?;
     }
     Ok(())

@@ -98,6 +98,20 @@ impl Fmu {
         params: &[(&str, Param)],
         stop: f64,
     ) -> Result<Instance<'_>, String> {
+        let mut inst = self.initializing(name, params, stop)?;
+        inst.exit_initialization()?;
+        Ok(inst)
+    }
+
+    /// Instantiate, enter initialisation mode at t = 0 and set the
+    /// parameters/start values; the host may exchange inputs before
+    /// [`Instance::exit_initialization`].
+    pub fn initializing(
+        &self,
+        name: &str,
+        params: &[(&str, Param)],
+        stop: f64,
+    ) -> Result<Instance<'_>, String> {
         let mut inst = self.import.instantiate_cs(name, false, false).map_err(e)?;
         FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, Some(stop)).map_err(e)?;
         for (k, v) in params {
@@ -117,10 +131,12 @@ impl Fmu {
                 )
             })?;
         }
-        FmiInstance::exit_initialization_mode(&mut inst).map_err(e)?;
         Ok(Instance {
             fmu: self,
             inst,
+            t0: 0.0,
+            steps: 0,
+            h: 0.0,
             t: 0.0,
         })
     }
@@ -130,6 +146,11 @@ impl Fmu {
 pub struct Instance<'a> {
     fmu: &'a Fmu,
     inst: InstanceCS,
+    /// Start of the current run of equal steps and how many were taken, so
+    /// that communication points are t0 + k·h (not a sum of k rounded steps).
+    t0: f64,
+    steps: u64,
+    h: f64,
     pub t: f64,
 }
 
@@ -149,7 +170,20 @@ impl Instance<'_> {
 
     pub fn step(&mut self, h: f64) -> Result<(), String> {
         self.inst.do_step(self.t, h, true).map_err(e)?;
-        self.t += h;
+        // t0 + k·h while the step stays the same (k·h from the last change)
+        if h != self.h {
+            self.t0 = self.t;
+            self.steps = 0;
+            self.h = h;
+        }
+        self.steps += 1;
+        self.t = self.t0 + self.steps as f64 * h;
+        Ok(())
+    }
+
+    /// Leave initialisation mode (after [`Fmu::initializing`]).
+    pub fn exit_initialization(&mut self) -> Result<(), String> {
+        FmiInstance::exit_initialization_mode(&mut self.inst).map_err(e)?;
         Ok(())
     }
 
