@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FeedAxis" guid="{61dee7bd-e4a3-a417-cc57-0b5bc06bd1a4}" description="Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FeedAxis" guid="{697402b5-ec3c-479a-3056-73cc5c9639c0}" description="Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FeedAxis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -286,11 +286,15 @@
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="F_friction" valueReference="51" description="Friction on the table, opposing v: guide film shear plus Coulomb/Stribeck" causality="output" variability="continuous">
+    <ScalarVariable name="F_cut_total" valueReference="51" description="Cutting force acting on the table: the input F_cut plus the built-in F_cut_step once on" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="F_stop" valueReference="52" description="End-stop contact force on the piston (positive pushes towards +x; 0 off the stops)" causality="output" variability="continuous">
+    <ScalarVariable name="F_friction" valueReference="52" description="Friction on the table, opposing v: guide film shear plus Coulomb/Stribeck" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="F_stop" valueReference="53" description="End-stop contact force on the piston (positive pushes towards +x; 0 off the stops)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
   </ModelVariables>
@@ -305,8 +309,9 @@
       <Unknown index="49" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="50" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="51" dependencies="4" dependenciesKind="dependent"/>
-      <Unknown index="52" dependencies="" dependenciesKind=""/>
+      <Unknown index="52" dependencies="4" dependenciesKind="dependent"/>
       <Unknown index="53" dependencies="" dependenciesKind=""/>
+      <Unknown index="54" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="41"/>
@@ -322,6 +327,7 @@
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
+      <Unknown index="54"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -449,10 +449,15 @@ fn built_in_cut_switches_exactly_at_its_time() {
                 step(&mut s, dt, &mut ev);
             }
         }
-        (get(&mut s, FA::x_table), get(&mut s, FA::F_normal))
+        (
+            get(&mut s, FA::x_table),
+            get(&mut s, FA::F_normal),
+            get(&mut s, FA::F_cut_total),
+        )
     };
-    let (x_off, fn_off) = run(1e-3, Cut::Off);
-    let (x_in, fn_in) = run(1e-3, Cut::Input);
+    let (x_off, fn_off, f_off) = run(1e-3, Cut::Off);
+    let (x_in, fn_in, f_in) = run(1e-3, Cut::Input);
+    assert_eq!((f_off, f_in), (0.0, f));
     // the cut pushes the blocked (K_v = 0) table back on the oil spring
     let moved = x_off - x_in;
     assert!(
@@ -460,7 +465,8 @@ fn built_in_cut_switches_exactly_at_its_time() {
         "the cut must push the table towards -x: {moved}"
     );
     for h in [1e-3, 10e-3] {
-        let (x, fnorm) = run(h, Cut::BuiltIn);
+        let (x, fnorm, f_total) = run(h, Cut::BuiltIn);
+        assert_eq!(f_total, f, "F_cut_total reports the built-in cut");
         assert!(
             (x - x_in).abs() < 1e-3 * moved,
             "h = {h}: built-in cut x = {x} vs input cut {x_in} (moved {moved})"

@@ -90,7 +90,7 @@ def axis():
                 ts("valve current [mA]", ["/axis/controller/i_cmd"], -22, 22),
                 ts("chamber pressures [kgf/cm2]", ["/axis/cylinder/p_A", "/axis/cylinder/p_B"], -2, 75),
                 ts("valve flows [L/min]", ["/axis/cylinder/Q_A", "/axis/cylinder/Q_B"]),
-                ts("forces [kgf]", ["/axis/table/F_cut", "/axis/table/F_friction", "/axis/cylinder/F_stop"]),
+                ts("forces [kgf]", ["/axis/table/F_cut_total", "/axis/table/F_friction", "/axis/cylinder/F_stop"]),
                 ts("guide load [kgf]", ["/axis/guide/F_normal"]),
                 grid_columns=2),
             column_shares=[2, 3]),

@@ -11,13 +11,14 @@ use crate::ssp;
 use rerun::blueprint::{Blueprint, Grid, TimePanel, TimeSeriesView};
 
 /// The overview's series: (entity, component, variable, display factor).
-const SERIES: [(&str, &str, &str, f64); 6] = [
+const SERIES: [(&str, &str, &str, f64); 7] = [
     ("x_table", "axis", "x_table", 1e3),
     ("x_ref", "axis", "x_ref", 1e3),
     ("following_error", "axis", "following_error", 1e6),
     ("i_cmd", "axis", "i_cmd", 1e3),
     ("H_film", "guide", "H_film", 1e6),
     ("straightness_error", "guide", "straightness_error", 1e6),
+    ("F_cut", "axis", "F_cut_total", 1.0),
 ];
 
 fn overview() -> Blueprint {
@@ -130,13 +131,6 @@ pub fn run(out: &mut Output) -> Result<String, String> {
         p(&mut insts, axis, "t_cut_step")?,
     );
     let waviness = p(&mut insts, guide, "waviness_amplitude")?;
-    let cut_at = |t: f64| {
-        if f_cut != 0.0 && t >= t_cut {
-            f_cut
-        } else {
-            0.0
-        }
-    };
     let probes: Vec<(usize, &str)> = SERIES
         .iter()
         .map(|(_, c, v, _)| Ok((sys.index(c)?, *v)))
@@ -148,24 +142,27 @@ pub fn run(out: &mut Output) -> Result<String, String> {
     let (mut straight_cruise, mut straight, mut t_straight): (f64, f64, f64) = (0.0, 0.0, 0.0);
     let mut x_max = f64::MIN;
     let mut times = Vec::with_capacity(n);
-    let mut rows: Vec<[f64; 6]> = Vec::with_capacity(n);
+    let mut rows: Vec<[f64; 7]> = Vec::with_capacity(n);
+    let mut cutting = false;
     for k in 0..n {
         let t = sys.start + k as f64 * h;
         step(&sys, &mut insts, h)?;
-        let mut row = [0.0; 6];
+        let mut row = [0.0; 7];
         for (j, (ci, name)) in probes.iter().enumerate() {
             row[j] = insts[*ci].get(name)?;
         }
-        let [x, _, e, _, hf, se] = row;
+        let [x, _, e, _, hf, se, f] = row;
         x_max = x_max.max(x);
-        if (p(&mut insts, axis, "v_ref")? - feed).abs() < 1e-9 && cut_at(t) == 0.0 {
+        // the cut counts from the step in which it starts
+        cutting |= f != 0.0;
+        if (p(&mut insts, axis, "v_ref")? - feed).abs() < 1e-9 && !cutting {
             e_cruise += e;
             n_cruise += 1;
         }
         if t > 0.5 {
             h_min = h_min.min(hf);
             h_max = h_max.max(hf);
-            if cut_at(t) == 0.0 {
+            if !cutting {
                 // waviness alone (the table moves over it), before the cut
                 straight_cruise = straight_cruise.max(se.abs());
             } else if se.abs() > straight {
@@ -185,12 +182,6 @@ pub fn run(out: &mut Output) -> Result<String, String> {
         own.send_columns(format!("/demo/{entity}"), [tc], cols)
             .map_err(|e| e.to_string())?;
     }
-    let tc = rerun::TimeColumn::new_duration_secs("sim_time", times.iter().copied());
-    let cols = rerun::Scalars::new(times.iter().map(|t| cut_at(*t)))
-        .columns_of_unit_batches()
-        .map_err(|e| e.to_string())?;
-    own.send_columns("/demo/F_cut", [tc], cols)
-        .map_err(|e| e.to_string())?;
     own.flush_blocking().map_err(|e| e.to_string())?;
     let final_x = p(&mut insts, axis, "x_table")?;
     for inst in insts {

@@ -278,6 +278,7 @@ impl Model for FeedAxis {
             FA::F_normal,
             p.mass * G0 + p.f_normal_extra + p.cut_normal_ratio * p.cut_force(u.f_cut, t),
         );
+        set(FA::F_cut_total, p.cut_force(u.f_cut, t));
         set(FA::F_friction, cylinder::friction_force(p, v));
         set(FA::F_stop, cylinder::stop_force(p, x, v));
     }

@@ -165,6 +165,8 @@ variable_table! {
         description: "Reference velocity: of the trapezoidal move, or the rate of x_cmd", entity: "/axis/profile/v_ref", depends_on: CMD_IN },
     F_normal { name: "F_normal", causality: Output, unit: "N", display_unit: "kgf",
         description: "Vertical load handed to the guide: M*g + F_normal_extra + cut_normal_ratio*(F_cut + the built-in F_cut_step once on)", entity: "/axis/guide/F_normal", depends_on: &["F_cut"] },
+    F_cut_total { name: "F_cut_total", causality: Output, unit: "N", display_unit: "kgf",
+        description: "Cutting force acting on the table: the input F_cut plus the built-in F_cut_step once on", entity: "/axis/table/F_cut_total", depends_on: &["F_cut"] },
     F_friction { name: "F_friction", causality: Output, unit: "N", display_unit: "kgf",
         description: "Friction on the table, opposing v: guide film shear plus Coulomb/Stribeck", entity: "/axis/table/F_friction" },
     F_stop { name: "F_stop", causality: Output, unit: "N", display_unit: "kgf",
