@@ -58,7 +58,8 @@ def guide():
                          rrb.TextDocumentView(name="legend", origin="/guide/schematic/legend")),
                 row_shares=[3, 2]),
             rrb.Grid(
-                ts("table h, straightness error [um]", ["/guide/table/h", "/guide/table/straightness_error", "/guide/reference/z"]),
+                ts("table h, straightness error, guide surface [um]",
+                   ["/guide/table/h", "/guide/table/straightness_error", "/guide/reference/z", "/guide/guide/w_surface"]),
                 ts("film H [um]", ["/guide/film/H"], 0, 200),
                 ts("spool y [um]", ["/guide/spool/y"]),
                 ts("pressures [kgf/cm2]", ["/guide/detector/P2", "/guide/detector/P2b", "/guide/pocket/P", "/guide/supply/p_S"], 0, 6),
