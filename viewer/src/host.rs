@@ -43,6 +43,43 @@ pub fn fmu_dir() -> PathBuf {
         .join("fmu")
 }
 
+/// Make sure the FMUs exist: when the default FMU directory (no
+/// `HYDROSERVO_FMU_DIR`) lacks them, package them first with
+/// `cargo run --release -p fmu -- --no-demo` in the checkout this viewer was
+/// built from, so `cargo run --release -p viewer -- demo` works on its own.
+pub fn ensure_fmus() -> Result<(), String> {
+    let dir = fmu_dir();
+    let have = [
+        "ServoValve.fmu",
+        "HydrostaticGuide.fmu",
+        "FeedAxis.fmu",
+        "NCAxis.ssp",
+    ]
+    .iter()
+    .all(|f| dir.join(f).exists());
+    if have || std::env::var_os("HYDROSERVO_FMU_DIR").is_some() {
+        return Ok(());
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    eprintln!(
+        "viewer: no FMUs in {}: packaging them first (cargo run --release -p fmu -- --no-demo)",
+        dir.display()
+    );
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let status = std::process::Command::new(cargo)
+        .args(["run", "--release", "-p", "fmu", "--", "--no-demo"])
+        .current_dir(&root)
+        .status()
+        .map_err(|e| format!("cannot run cargo to package the FMUs: {e}"))?;
+    if !status.success() {
+        return Err(format!(
+            "packaging the FMUs failed ({status}); run `cargo run --release -p fmu` in {}",
+            root.display()
+        ));
+    }
+    Ok(())
+}
+
 fn e(x: impl std::fmt::Debug) -> String {
     format!("{x:?}")
 }

@@ -45,6 +45,9 @@ fn recorded(out: &mut Output, instance: &str, root: &str) -> Vec<(&'static str, 
 }
 
 pub fn run(name: &str, out: &mut Output) -> Result<String, String> {
+    if NAMES.iter().any(|(n, _)| *n == name) {
+        crate::host::ensure_fmus()?;
+    }
     match name {
         "valve-step" => valve_step(out),
         "valve-sweep" => valve_sweep(out),
