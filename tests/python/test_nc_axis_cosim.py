@@ -45,9 +45,15 @@ def rust_demo(tmp_path_factory):
     r = subprocess.run([str(viewer), "demo", "--out", str(out), "--no-open"], capture_output=True,
                        text=True, timeout=600, env={**os.environ, "HYDROSERVO_FMU_DIR": str(FMU_DIR)})
     assert r.returncode == 0, r.stderr
+    # one merged, valid file (merged in-process: no Rerun CLI needed) and no parts left
+    assert sorted(p.name for p in out.iterdir()) == ["demo.rrd"]
+    code, msg = verify(out / "demo.rrd")
+    assert code == 0, msg
     from rerun.experimental import RrdReader
 
     reader = RrdReader(str(out / "demo.rrd"))
+    assert {s.application_id for s in reader.recordings()} == {
+        "ServoValve", "FeedAxis", "HydrostaticGuide", "hydroservo-demo"}
     store = next(s for s in reader.recordings() if s.application_id == "hydroservo-demo")
     df = reader.stream(store=store).collect().reader(index="sim_time").to_pandas()
     res = {}

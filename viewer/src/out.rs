@@ -3,7 +3,6 @@
 
 use rerun::{LineStrips2D, Points2D, RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// A scenario's files: `<name>.rrd` in the end, parts while it runs.
 pub struct Output {
@@ -68,35 +67,49 @@ impl Output {
         self.dir.join(format!("{}.rrd", self.name))
     }
 
-    /// Merge the parts into `<name>.rrd` with the `rerun` CLI; without it keep
-    /// the parts (they share one recording id, so opening them together shows one recording).
+    /// Merge the parts and layouts into `<name>.rrd`: every message of every
+    /// input re-encoded, in order, into one stream with its footer (what
+    /// `rerun rrd merge` does; no Rerun CLI needed).
     pub fn finish(&self) -> Result<Vec<PathBuf>, String> {
         let out = self.final_path();
         if self.parts.len() == 1 && self.layouts.is_empty() {
             std::fs::rename(&self.parts[0], &out).map_err(|e| e.to_string())?;
             return Ok(vec![out]);
         }
-        let rerun = rerun_cli();
-        if let Some(cli) = rerun {
-            let file = std::fs::File::create(&out).map_err(|e| e.to_string())?;
-            let status = Command::new(cli)
-                .args(["rrd", "merge"])
-                .args(&self.parts)
-                .args(&self.layouts)
-                .stdout(file)
-                .stderr(std::process::Stdio::null())
-                .status()
-                .map_err(|e| e.to_string())?;
-            if status.success() {
-                for p in &self.parts {
-                    let _ = std::fs::remove_file(p);
-                }
-                return Ok(vec![out]);
-            }
+        // layouts first: the viewer activates the last blueprint it reads,
+        // which should be the scenario's own (its part comes last)
+        let inputs: Vec<&PathBuf> = self.layouts.iter().chain(&self.parts).collect();
+        if let Err(e) = merge_rrd(&inputs, &out) {
             let _ = std::fs::remove_file(&out);
+            return Err(e);
         }
-        Ok(self.parts.clone())
+        for p in &self.parts {
+            let _ = std::fs::remove_file(p);
+        }
+        Ok(vec![out])
     }
+}
+
+/// Decode every message of `inputs` and encode them into one RRD at `out`.
+fn merge_rrd(inputs: &[&PathBuf], out: &Path) -> Result<(), String> {
+    use rerun::external::re_log_encoding::{CrateVersion, DecoderApp, Encoder, EncodingOptions};
+    let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut enc = Encoder::new_eager(
+        CrateVersion::LOCAL,
+        EncodingOptions::PROTOBUF_COMPRESSED,
+        std::io::BufWriter::new(file),
+    )
+    .map_err(|e| e.to_string())?;
+    for path in inputs {
+        let f = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        for msg in DecoderApp::decode_lazy(std::io::BufReader::new(f)) {
+            let msg = msg.map_err(|e| format!("{}: {e}", path.display()))?;
+            enc.append(&msg).map_err(|e| e.to_string())?;
+        }
+    }
+    enc.finish().map_err(|e| e.to_string())?;
+    enc.flush_blocking().map_err(|e| e.to_string())?;
+    Ok(())
 }
 
 /// The `rerun` CLI: on PATH, or in the repository's .venv.
