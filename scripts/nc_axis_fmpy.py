@@ -22,6 +22,7 @@ connections, so every FMU starts from its partners' initial outputs.
 """
 
 import pathlib
+import shutil
 import sys
 import time
 
@@ -52,10 +53,12 @@ class Master:
         self.jacobi = jacobi
         self.slaves = {}
         self.vr = {}
+        self._unzipped = []
         from fmpy import extract
 
         for name, c in self.system.components.items():
             unzip = extract(str(c.fmu))
+            self._unzipped.append(unzip)
             self.vr[name] = {v.name: v.valueReference for v in c.md.modelVariables}
             s = FMU2Slave(guid=c.md.guid, unzipDirectory=unzip,
                           modelIdentifier=c.md.coSimulation.modelIdentifier, instanceName=name)
@@ -138,10 +141,21 @@ class Master:
         return res
 
     def close(self):
+        """Terminate and free the instances (fmpy unloads the libraries) and
+        remove the unpacked FMUs."""
         for s in self.slaves.values():
             s.terminate()
             s.freeInstance()
         self.slaves = {}
+        for d in self._unzipped:
+            shutil.rmtree(d, ignore_errors=True)
+        self._unzipped = []
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
 
 
 def run(h=1e-3, stop=8.0, ssp=SSP, jacobi=False, parameters=None):

@@ -31,6 +31,7 @@ straightness error, peak current.
 import argparse
 import itertools
 import pathlib
+import shutil
 import sys
 import tempfile
 
@@ -65,7 +66,7 @@ def metrics(r, target, feed_rate, t_cut):
     x_end = x[-1]
     off = np.nonzero(np.abs(x - x_end) > 10e-6)[0]
     settle = t[off[-1]] if len(off) else t[0]
-    late = t > 0.5
+    late = t > min(0.5, t[-1] / 2)  # after the start-up transient
     return {
         "cruise_following_error": float(r["following_error"][cruise].mean()) if cruise.any() else np.nan,
         "final_position_error": float(target - x_end),
@@ -101,6 +102,7 @@ class MasterPlugin(WorkerPlugin):
     def setup(self, worker):
         d = pathlib.Path(tempfile.mkdtemp(prefix="ncaxis_"))
         (d / "NCAxis.ssp").write_bytes(self.ssp_bytes)
+        worker.ncaxis_dir = d
         worker.ncaxis_master = nc_axis_fmpy.Master(d / "NCAxis.ssp")
         worker.ncaxis_runs = 0
 
@@ -108,6 +110,8 @@ class MasterPlugin(WorkerPlugin):
         m = getattr(worker, "ncaxis_master", None)
         if m is not None:
             m.close()
+            worker.ncaxis_master = None
+        shutil.rmtree(getattr(worker, "ncaxis_dir", ""), ignore_errors=True)
 
 
 def _worker_task(point, stop, h):

@@ -20,8 +20,10 @@ Checks, each a `CouplingError` naming the element, connector and FMU:
 
 import dataclasses
 import pathlib
+import shutil
 import sys
 import tempfile
+import weakref
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -154,9 +156,9 @@ def _check_unit(where, unit, units, md, var):
 
 
 def load(ssp_path, workdir=None) -> System:
-    """Read and check `ssp_path`; the FMUs are extracted into `workdir` (a
-    temporary directory by default)."""
-    from fmpy import read_model_description
+    """Read and check `ssp_path`; the FMUs are extracted into `workdir` (by
+    default a temporary directory, removed when the System is garbage
+    collected)."""
     from fmpy.ssp.ssd import read_ssd
 
     ssp_path = pathlib.Path(ssp_path)
@@ -166,7 +168,19 @@ def load(ssp_path, workdir=None) -> System:
         read_ssd(str(ssp_path), validate=True)
     except Exception as e:  # fmpy raises plain Exceptions for schema errors
         raise CouplingError(f"{ssp_path.name}: SystemStructure.ssd is not valid SSP 1.0: {e}") from e
+    own_dir = workdir is None
     workdir = pathlib.Path(workdir or tempfile.mkdtemp(prefix="ssp_"))
+    try:
+        return _load(ssp_path, workdir, own_dir)
+    except BaseException:
+        if own_dir:
+            shutil.rmtree(workdir, ignore_errors=True)
+        raise
+
+
+def _load(ssp_path, workdir, own_dir):
+    from fmpy import read_model_description
+
     with zipfile.ZipFile(ssp_path) as zf:
         zf.extractall(workdir)
     root = ET.parse(workdir / "SystemStructure.ssd").getroot()
@@ -256,7 +270,10 @@ def load(ssp_path, workdir=None) -> System:
     stop = float(de.get("stopTime", 1.0)) if de is not None else 1.0
     fs = root.find(".//osp:FixedStepAlgorithm", NS)
     step = float(fs.get("baseStepSize")) if fs is not None else None
-    return System(root.get("name"), ssp_path, components, connections, start, stop, step)
+    system = System(root.get("name"), ssp_path, components, connections, start, stop, step)
+    if own_dir:
+        weakref.finalize(system, shutil.rmtree, workdir, True)
+    return system
 
 
 if __name__ == "__main__":

@@ -14,10 +14,11 @@ def test_feed_axis_validates():
     assert validate_fmu(str(fmu_file("FeedAxis"))) == []
 
 
-def _slave(model, name):
+def _slave(model, name, tmp):
     path = str(fmu_file(model))
     md = read_model_description(path)
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model, instanceName=name)
+    unzip = extract(path, str(tmp / name))  # under pytest's tmp dir: cleaned up
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=model, instanceName=name)
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
@@ -25,10 +26,10 @@ def _slave(model, name):
     return s, {v.name: v.valueReference for v in md.modelVariables}, md
 
 
-def _move(dither):
-    valve, vv, _ = _slave("ServoValve", "valve")
+def _move(dither, tmp):
+    valve, vv, _ = _slave("ServoValve", "valve", tmp)
     valve.setReal([vv["dither_amplitude"]], [dither])
-    axis, va, amd = _slave("FeedAxis", "axis")
+    axis, va, amd = _slave("FeedAxis", "axis", tmp)
     start = {v.name: float(v.start) for v in amd.modelVariables if v.start is not None and v.type == "Real"}
     h, n = 1e-3, 8000
     err, xs = [], []
@@ -49,20 +50,20 @@ def _move(dither):
     return start, np.array(xs), np.array(err)
 
 
-def test_valve_drives_axis_to_target_with_the_following_error_of_the_loop_gain():
+def test_valve_drives_axis_to_target_with_the_following_error_of_the_loop_gain(tmp_path):
     """With the paper's 3 mA, 100 Hz dither the valve is linear: the table ends on
     target and follows the feed with e = v/K_v."""
-    start, xs, err = _move(3e-3)
+    start, xs, err = _move(3e-3, tmp_path)
     assert xs[-1] == pytest.approx(start["x_target"], abs=20e-6)
     cruise = err[len(err) // 3:]
     assert cruise.size > 100
     assert np.mean(cruise) == pytest.approx(start["feed_rate"] / start["K_v"], rel=0.10)
 
 
-def test_valve_dead_band_stalls_the_axis_short_of_target_without_dither():
+def test_valve_dead_band_stalls_the_axis_short_of_target_without_dither(tmp_path):
     """Without dither the valve's +-2 mA dead band (spool stiction) leaves a final
     error the P loop cannot remove: up to i_dead*K_q/K_v, i.e. about 0.8 mm here."""
-    start, xs, _ = _move(0.0)
+    start, xs, _ = _move(0.0, tmp_path)
     residual = start["x_target"] - xs[-1]
     bound = 2.2e-3 * start["K_q"] / start["K_v"]
     assert 0.2 * bound < residual < bound, (residual, bound)

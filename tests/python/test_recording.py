@@ -120,7 +120,7 @@ def _slave(unzip, md, name):
 
 
 def test_two_instances_give_two_separate_recordings(valve, md, tmp_path):
-    unzip = extract(str(valve))
+    unzip = extract(str(valve), str(tmp_path / "fmu"))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     files = [tmp_path / "a.rrd", tmp_path / "b.rrd"]
     slaves = [_slave(unzip, md, n) for n in ("a", "b")]
@@ -155,7 +155,7 @@ def test_load_simulate_free_unload_twenty_times(valve, md, tmp_path):
     the library can be unloaded; nothing hangs."""
     from fmpy import free, freeLibrary  # noqa: F401  (fmpy frees on freeInstance)
 
-    unzip = extract(str(valve))
+    unzip = extract(str(valve), str(tmp_path / "fmu"))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     before = _threads()
     t0 = time.time()
