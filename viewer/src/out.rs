@@ -204,11 +204,15 @@ impl Chart<'_> {
             .map_err(|e| e.to_string())
     }
 
-    pub fn line(&self, name: &str, pts: &[(f64, f64)], color: [u8; 4]) -> Result<(), String> {
-        let strip: Vec<[f32; 2]> = pts
-            .iter()
+    /// Data points on the canvas.
+    fn canvas(&self, pts: &[(f64, f64)]) -> Vec<[f32; 2]> {
+        pts.iter()
             .map(|(x, y)| [self.px(*x), self.py(*y)])
-            .collect();
+            .collect()
+    }
+
+    pub fn line(&self, name: &str, pts: &[(f64, f64)], color: [u8; 4]) -> Result<(), String> {
+        let strip = self.canvas(pts);
         self.rec
             .log_static(
                 format!("{}/{name}", self.root),
@@ -221,10 +225,7 @@ impl Chart<'_> {
     }
 
     pub fn points(&self, name: &str, pts: &[(f64, f64)], color: [u8; 4]) -> Result<(), String> {
-        let p: Vec<[f32; 2]> = pts
-            .iter()
-            .map(|(x, y)| [self.px(*x), self.py(*y)])
-            .collect();
+        let p = self.canvas(pts);
         self.rec
             .log_static(
                 format!("{}/{name}", self.root),
