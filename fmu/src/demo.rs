@@ -66,6 +66,7 @@ pub fn guide_load_step_summary() -> Result<(), String> {
     use hydroservo::units::KGF;
     let e = |c: hydroservo::simulation::CallError| c.message;
     let mut dh = [0.0; 2];
+    let mut film0 = 0.0;
     let mut wall_closed = 0.0;
     for (k, closed) in [true, false].into_iter().enumerate() {
         let mut s = Simulation::<HydrostaticGuide>::new();
@@ -75,6 +76,7 @@ pub fn guide_load_step_summary() -> Result<(), String> {
         s.enter_initialization_mode().map_err(e)?;
         s.exit_initialization_mode().map_err(e)?;
         let h0 = s.get_real(&[G::H_film as u32]).map_err(e)?[0];
+        film0 = h0;
         let wall = std::time::Instant::now();
         for n in 0..2000 {
             if n == 100 {
@@ -87,7 +89,10 @@ pub fn guide_load_step_summary() -> Result<(), String> {
         }
         dh[k] = s.get_real(&[G::H_film as u32]).map_err(e)?[0] - h0;
     }
-    println!("HydrostaticGuide: +10 % load (4.31 kgf) at t = 0.1 s, film H0 = 100 um");
+    println!(
+        "HydrostaticGuide: +10 % load (4.31 kgf) at t = 0.1 s, film H0 = {:.1} um",
+        film0 / UM
+    );
     println!("  closed loop dH   {:8.3} um", dh[0] / UM);
     println!("  spool held dH    {:8.3} um", dh[1] / UM);
     let theory = hydroservo::models::hydrostatic_guide::params::GuideParams::from_store(

@@ -16,8 +16,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 
 def ts(name, contents, lo=None, hi=None):
     axis = rrb.ScalarAxis(range=(lo, hi)) if lo is not None else None
-    return rrb.TimeSeriesView(name=name, contents=contents, axis_y=axis) if axis else \
-        rrb.TimeSeriesView(name=name, contents=contents)
+    return rrb.TimeSeriesView(name=name, contents=contents, axis_y=axis)
 
 
 def model_layout(root, bounds, panels):

@@ -62,7 +62,7 @@ fn start<'f>(
         let mut params: Vec<(&str, Param)> =
             vec![("rerun_recording", Param::Str(out.part(&c.name)))];
         params.extend(c.params.iter().map(|(k, v)| (k.as_str(), v.clone())));
-        insts.push(fmu.initializing(&c.name, &params, sys.stop)?);
+        insts.push(fmu.initializing(&c.name, &params, sys.start, sys.stop)?);
     }
     for _ in 0..2 {
         for ci in 0..insts.len() {

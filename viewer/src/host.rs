@@ -11,9 +11,9 @@ use std::path::{Path, PathBuf};
 /// One imported FMU (keeps its extracted directory alive).
 pub struct Fmu {
     import: Fmi2Import,
-    vrs: HashMap<String, u32>,
-    /// Causality of each variable as the XML writes it ("input", "output", …).
-    causality: HashMap<String, String>,
+    /// Value reference and causality (as the XML writes it: "input",
+    /// "output", …) of each variable.
+    vars: HashMap<String, (u32, String)>,
     pub model: String,
 }
 
@@ -98,33 +98,27 @@ impl Fmu {
             ));
         }
         let import: Fmi2Import = fmi::import::from_path(path).map_err(e)?;
-        let vrs = import
+        let vars = import
             .model_description()
             .get_model_variables()
-            .map(|v| (v.name.clone(), v.value_reference))
-            .collect();
-        let causality = import
-            .model_description()
-            .get_model_variables()
-            .map(|v| (v.name.clone(), v.causality.to_string()))
+            .map(|v| (v.name.clone(), (v.value_reference, v.causality.to_string())))
             .collect();
         Ok(Fmu {
             import,
-            vrs,
-            causality,
+            vars,
             model: model.to_string(),
         })
     }
 
     /// The causality of `name` ("input", "output", "parameter", …).
     pub fn causality(&self, name: &str) -> Option<&str> {
-        self.causality.get(name).map(String::as_str)
+        self.vars.get(name).map(|(_, c)| c.as_str())
     }
 
     pub fn vr(&self, name: &str) -> Result<u32, String> {
-        self.vrs
+        self.vars
             .get(name)
-            .copied()
+            .map(|(vr, _)| *vr)
             .ok_or_else(|| format!("{}: no variable {name}", self.model))
     }
 
@@ -135,22 +129,23 @@ impl Fmu {
         params: &[(&str, Param)],
         stop: f64,
     ) -> Result<Instance<'_>, String> {
-        let mut inst = self.initializing(name, params, stop)?;
+        let mut inst = self.initializing(name, params, 0.0, stop)?;
         inst.exit_initialization()?;
         Ok(inst)
     }
 
-    /// Instantiate, enter initialisation mode at t = 0 and set the
+    /// Instantiate, enter initialisation mode at `start` and set the
     /// parameters/start values; the host may exchange inputs before
     /// [`Instance::exit_initialization`].
     pub fn initializing(
         &self,
         name: &str,
         params: &[(&str, Param)],
+        start: f64,
         stop: f64,
     ) -> Result<Instance<'_>, String> {
         let mut inst = self.import.instantiate_cs(name, false, false).map_err(e)?;
-        FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, Some(stop)).map_err(e)?;
+        FmiInstance::enter_initialization_mode(&mut inst, None, start, Some(stop)).map_err(e)?;
         for (k, v) in params {
             let vr = self.vr(k)?;
             let set = match v {
@@ -171,10 +166,9 @@ impl Fmu {
         Ok(Instance {
             fmu: self,
             inst,
-            t0: 0.0,
+            t0: start,
             steps: 0,
             h: 0.0,
-            t: 0.0,
         })
     }
 }
@@ -188,7 +182,6 @@ pub struct Instance<'a> {
     t0: f64,
     steps: u64,
     h: f64,
-    pub t: f64,
 }
 
 impl Instance<'_> {
@@ -205,16 +198,21 @@ impl Instance<'_> {
         Ok(v[0])
     }
 
+    /// The current communication point.
+    pub fn t(&self) -> f64 {
+        self.t0 + self.steps as f64 * self.h
+    }
+
     pub fn step(&mut self, h: f64) -> Result<(), String> {
-        self.inst.do_step(self.t, h, true).map_err(e)?;
+        let t = self.t();
+        self.inst.do_step(t, h, true).map_err(e)?;
         // t0 + k·h while the step stays the same (k·h from the last change)
         if h != self.h {
-            self.t0 = self.t;
+            self.t0 = t;
             self.steps = 0;
             self.h = h;
         }
         self.steps += 1;
-        self.t = self.t0 + self.steps as f64 * h;
         Ok(())
     }
 

@@ -49,7 +49,7 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let files = match out.finish() {
+    let file = match out.finish() {
         Ok(f) => f,
         Err(e) => {
             eprintln!("viewer: writing {}: {e}", out.final_path().display());
@@ -57,18 +57,17 @@ fn main() -> ExitCode {
         }
     };
     println!("{name}: {summary}");
-    let list: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
-    println!("wrote {}", list.join(" "));
+    println!("wrote {}", file.display());
     let display =
         std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some();
     match out::rerun_cli() {
         Some(cli) if display && !no_open => {
-            let _ = std::process::Command::new(cli).args(&list).spawn();
+            let _ = std::process::Command::new(cli).arg(&file).spawn();
         }
-        Some(cli) => println!("open it with: {} {}", cli.display(), list.join(" ")),
+        Some(cli) => println!("open it with: {} {}", cli.display(), file.display()),
         None => println!(
             "open it with: rerun {} (pip install rerun-sdk==0.36.3)",
-            list.join(" ")
+            file.display()
         ),
     }
     ExitCode::SUCCESS

@@ -66,7 +66,7 @@ pub fn sine_response(
         for o in outputs {
             row.push(inst.get(o)?);
         }
-        rows.push((inst.t, row));
+        rows.push((inst.t(), row));
     }
     inst.finish()?;
     let half = &rows[n / 2..];

@@ -70,11 +70,11 @@ impl Output {
     /// Merge the parts and layouts into `<name>.rrd`: every message of every
     /// input re-encoded, in order, into one stream with its footer (what
     /// `rerun rrd merge` does; no Rerun CLI needed).
-    pub fn finish(&self) -> Result<Vec<PathBuf>, String> {
+    pub fn finish(&self) -> Result<PathBuf, String> {
         let out = self.final_path();
         if self.parts.len() == 1 && self.layouts.is_empty() {
             std::fs::rename(&self.parts[0], &out).map_err(|e| e.to_string())?;
-            return Ok(vec![out]);
+            return Ok(out);
         }
         // layouts first: the viewer activates the last blueprint it reads,
         // which should be the scenario's own (its part comes last)
@@ -86,7 +86,7 @@ impl Output {
         for p in &self.parts {
             let _ = std::fs::remove_file(p);
         }
-        Ok(vec![out])
+        Ok(out)
     }
 }
 
@@ -146,10 +146,10 @@ impl Chart<'_> {
     }
 
     /// Grid lines and tick labels.
-    pub fn axes(
+    pub fn axes<S: AsRef<str>>(
         &self,
-        xticks: &[(f64, &str)],
-        yticks: &[(f64, &str)],
+        xticks: &[(f64, S)],
+        yticks: &[(f64, S)],
         xlab: &str,
         ylab: &str,
     ) -> Result<(), String> {
@@ -186,11 +186,11 @@ impl Chart<'_> {
         let mut labels = Vec::new();
         for (x, l) in xticks {
             pos.push([self.px(*x), self.py(y_lo) + 4.0]);
-            labels.push(l.to_string());
+            labels.push(l.as_ref().to_string());
         }
         for (y, l) in yticks {
             pos.push([self.px(x_lo) - 8.0, self.py(*y)]);
-            labels.push(l.to_string());
+            labels.push(l.as_ref().to_string());
         }
         pos.push([(self.px(x_lo) + self.px(x_hi)) / 2.0, self.py(y_lo) + 10.0]);
         labels.push(xlab.to_string());

@@ -212,8 +212,6 @@ fn valve_static(out: &mut Output) -> Result<String, String> {
     let yt: Vec<(f64, String)> = (-2..=2)
         .map(|k| (5.0 * k as f64, format!("{} L/min", 5 * k)))
         .collect();
-    let xt: Vec<(f64, &str)> = xt.iter().map(|(v, s)| (*v, s.as_str())).collect();
-    let yt: Vec<(f64, &str)> = yt.iter().map(|(v, s)| (*v, s.as_str())).collect();
     chart.axes(&xt, &yt, "differential current i1 - i2", "no-load flow")?;
     for (tag, pts, color) in &curves {
         chart.line(tag, pts, *color)?;
@@ -315,23 +313,14 @@ fn bode_charts(rec: &rerun::RecordingStream, pts: &[(f64, C)], b: &Bode) -> Resu
     let decades: Vec<f64> = (fr.0.log10().round() as i32..=fr.1.log10().round() as i32)
         .map(|e| 10f64.powi(e))
         .collect();
-    let xl: Vec<String> = decades.iter().map(|d| format!("{d} Hz")).collect();
-    let xt: Vec<(f64, &str)> = decades
-        .iter()
-        .zip(&xl)
-        .map(|(d, s)| (*d, s.as_str()))
-        .collect();
+    let xt: Vec<(f64, String)> = decades.iter().map(|d| (*d, format!("{d} Hz"))).collect();
     let curve = |g: &dyn Fn(f64) -> C, ph: bool| -> Vec<(f64, f64)> {
         let mut v = Vec::new();
         let mut prev = 0.0f64;
         for k in 0..=200 {
             let f = fr.0 * (fr.1 / fr.0).powf(k as f64 / 200.0);
             let z = g(f);
-            let mut a = z.arg_deg();
-            while a - prev > 180.0 {
-                a -= 360.0;
-            }
-            prev = a;
+            let a = unwrap_deg(&mut prev, z.arg_deg());
             v.push((f, if ph { a } else { z.db() }));
         }
         v
@@ -352,8 +341,7 @@ fn bode_charts(rec: &rerun::RecordingStream, pts: &[(f64, C)], b: &Bode) -> Resu
                 )
             })
             .collect();
-        let yt: Vec<(f64, &str)> = yl.iter().map(|(v, s)| (*v, s.as_str())).collect();
-        chart.axes(&xt, &yt, "frequency", if ph { "phase" } else { "gain" })?;
+        chart.axes(&xt, &yl, "frequency", if ph { "phase" } else { "gain" })?;
         chart.line(b.full.0, &curve(b.full.1, ph), BLUE)?;
         if let Some((name, g)) = b.simple {
             chart.line(name, &curve(g, ph), ORANGE)?;
@@ -362,11 +350,7 @@ fn bode_charts(rec: &rerun::RecordingStream, pts: &[(f64, C)], b: &Bode) -> Resu
         let meas: Vec<(f64, f64)> = pts
             .iter()
             .map(|(f, g)| {
-                let mut a = g.arg_deg();
-                while a - prev > 180.0 {
-                    a -= 360.0;
-                }
-                prev = a;
+                let a = unwrap_deg(&mut prev, g.arg_deg());
                 (*f, if ph { a } else { g.db() })
             })
             .collect();
@@ -531,4 +515,13 @@ fn guide_bode(out: &mut Output) -> Result<String, String> {
         .chain(p2.iter().map(|(f, m)| (m.db() - g2(*f).db()).abs()))
         .fold(0.0, f64::max);
     Ok(format!("largest gain error against G1/G2: {worst:.2} dB"))
+}
+
+/// A phase in degrees continued from the previous one (no jump up by 360°).
+fn unwrap_deg(prev: &mut f64, mut a: f64) -> f64 {
+    while a - *prev > 180.0 {
+        a -= 360.0;
+    }
+    *prev = a;
+    a
 }

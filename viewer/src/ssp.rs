@@ -322,49 +322,37 @@ pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
         let mut out = std::fs::File::create(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
         std::io::copy(&mut entry, &mut out).map_err(|e| e.to_string())?;
         let params = bindings(c)?;
-        for p in c
-            .bindings
-            .iter()
-            .flat_map(|b| b.list.iter())
-            .filter_map(|b| b.values.as_ref())
-            .flat_map(|v| v.sets.iter())
-            .filter_map(|s| s.parameters.as_ref())
-            .flat_map(|p| p.list.iter())
-        {
+        for p in parameters(c) {
             let unit = p.real.as_ref().and_then(|r| r.unit.as_deref());
             defined(format!("parameter {}.{}", c.name, p.name), unit)?;
         }
-        for k in c.connectors.iter().flat_map(|k| k.list.iter()) {
-            let unit = k.real.as_ref().and_then(|r| r.unit.as_deref());
-            defined(format!("connector {}.{}", c.name, k.name), unit)?;
+        let list: Vec<(String, String, Option<String>)> = c
+            .connectors
+            .iter()
+            .flat_map(|k| k.list.iter())
+            .map(|k| {
+                let unit = k.real.as_ref().and_then(|r| r.unit.as_deref());
+                (
+                    k.name.to_string(),
+                    k.kind.to_string(),
+                    unit.map(String::from),
+                )
+            })
+            .collect();
+        for (name, _, unit) in &list {
+            defined(format!("connector {}.{name}", c.name), unit.as_deref())?;
         }
-        connectors.push(
-            c.connectors
-                .iter()
-                .flat_map(|k| k.list.iter())
-                .map(|k| {
-                    (
-                        k.name.to_string(),
-                        k.kind.to_string(),
-                        k.real
-                            .as_ref()
-                            .and_then(|r| r.unit.as_deref().map(String::from)),
-                    )
-                })
-                .collect::<Vec<_>>(),
-        );
         components.push(Component {
             name: c.name.to_string(),
             fmu,
             model: stem.to_string(),
             params,
-            connectors: connectors
-                .last()
-                .map(|l: &Vec<(String, String, Option<String>)>| {
-                    l.iter().map(|(n, k, _)| (n.clone(), k.clone())).collect()
-                })
-                .unwrap_or_default(),
+            connectors: list
+                .iter()
+                .map(|(n, k, _)| (n.clone(), k.clone()))
+                .collect(),
         });
+        connectors.push(list);
     }
     let mut system = System {
         components,
@@ -445,17 +433,20 @@ pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
     Ok(system)
 }
 
-fn bindings(c: &ComponentEl) -> Result<Vec<(String, Param)>, String> {
-    let mut out = Vec::new();
-    let params = c
-        .bindings
+/// Every `<ssv:Parameter>` bound to component `c`.
+fn parameters<'b, 'a>(c: &'b ComponentEl<'a>) -> impl Iterator<Item = &'b ParameterEl<'a>> + 'b {
+    c.bindings
         .iter()
         .flat_map(|b| b.list.iter())
         .filter_map(|b| b.values.as_ref())
         .flat_map(|v| v.sets.iter())
         .filter_map(|s| s.parameters.as_ref())
-        .flat_map(|p| p.list.iter());
-    for p in params {
+        .flat_map(|p| p.list.iter())
+}
+
+fn bindings(c: &ComponentEl) -> Result<Vec<(String, Param)>, String> {
+    let mut out = Vec::new();
+    for p in parameters(c) {
         let bad = || format!("parameter {}.{}: no value it can read", c.name, p.name);
         let value = if let Some(v) = &p.real {
             Param::Real(v.value.trim().parse().map_err(|_| bad())?)
