@@ -240,7 +240,7 @@ impl<M: Model> Simulation<M> {
                 "{fname}: nvr does not match the values"
             )));
         }
-        let mut trial = self.store.clone();
+        // every entry is checked before any is applied: a refused call changes nothing
         for (vr, v) in vrs.iter().zip(values.iter()) {
             let var = Self::check_type(*vr, ty, fname)?;
             self.check_settable(*vr, fname)?;
@@ -248,21 +248,30 @@ impl<M: Model> Simulation<M> {
                 var.check_real(*x)
                     .map_err(|e| CallError::new(format!("{fname}: {e}")))?;
             }
+        }
+        // applied in place (no copy of the whole store per call); what was
+        // there is kept until the cross-variable checks have passed
+        let saved: Vec<_> = vrs.iter().filter_map(|vr| self.store.saved(*vr)).collect();
+        for (vr, v) in vrs.iter().zip(values.iter()) {
             match v {
                 Value::Real(x) => {
-                    trial.set_real(*vr, *x);
+                    self.store.set_real(*vr, *x);
                     // a new value without a derivative is held over the step
-                    trial.set_derivative(*vr, None);
+                    self.store.set_derivative(*vr, None);
                 }
-                Value::Bool(b) => trial.set_boolean(*vr, *b),
-                Value::Str(s) => trial.set_string(*vr, s),
+                Value::Bool(b) => self.store.set_boolean(*vr, *b),
+                Value::Str(s) => self.store.set_string(*vr, s),
             }
         }
-        // cross-variable checks on the would-be store
         for (vr, v) in vrs.iter().zip(values.iter()) {
-            M::check(&trial, *vr, v).map_err(|e| CallError::new(format!("{fname}: {e}")))?;
+            if let Err(e) = M::check(&self.store, *vr, v) {
+                // put back in reverse order (a row listed twice ends as before)
+                for (vr, old) in vrs.iter().zip(saved).rev() {
+                    self.store.restore(*vr, old);
+                }
+                return Err(CallError::new(format!("{fname}: {e}")));
+            }
         }
-        self.store = trial;
         self.outputs_dirty = true;
         Ok(())
     }
@@ -302,7 +311,6 @@ impl<M: Model> Simulation<M> {
         if vrs.len() != orders.len() || vrs.len() != values.len() {
             return Err(CallError::new(format!("{fname}: array lengths differ")));
         }
-        let mut trial = self.store.clone();
         for ((vr, order), v) in vrs.iter().zip(orders).zip(values) {
             let var = Self::check_type(*vr, VarType::Real, fname)?;
             if var.causality != Causality::Input {
@@ -323,9 +331,11 @@ impl<M: Model> Simulation<M> {
                     var.name
                 )));
             }
-            trial.set_derivative(*vr, Some(*v));
         }
-        self.store = trial;
+        // all checked: now set
+        for (vr, v) in vrs.iter().zip(values) {
+            self.store.set_derivative(*vr, Some(*v));
+        }
         Ok(())
     }
 

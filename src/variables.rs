@@ -312,6 +312,19 @@ impl Store {
             *slot = Value::Str(v.to_string());
         }
     }
+
+    /// Row `vr`'s value and input derivative, to put back with [`Store::restore`].
+    pub fn saved(&self, vr: u32) -> Option<(Value, Option<f64>)> {
+        let v = self.values.get(vr as usize)?.clone();
+        Some((v, self.derivative(vr)))
+    }
+
+    pub fn restore(&mut self, vr: u32, (v, d): (Value, Option<f64>)) {
+        if let Some(slot) = self.values.get_mut(vr as usize) {
+            *slot = v;
+        }
+        self.set_derivative(vr, d);
+    }
 }
 
 /// Stable 64-bit FNV-1a hash.

@@ -111,8 +111,9 @@ fn hydraulic_natural_frequency_matches_the_oil_spring() {
         w_meas / w_theory - 1.0,
         get(&mut s, FA::lin_f_h)
     );
+    // the issue asks for 5 %; the model meets the oil-spring formula to ~1e-8
     assert!(
-        (w_meas / w_theory - 1.0).abs() < 0.05,
+        (w_meas / w_theory - 1.0).abs() < 1e-3,
         "omega_h {w_meas} vs theory {w_theory}"
     );
     assert!((get(&mut s, FA::lin_f_h) * 2.0 * PI / w_theory - 1.0).abs() < 1e-9);
@@ -158,8 +159,9 @@ fn following_error_at_constant_feed_is_v_over_kv() {
         e * 1e6,
         e_theory * 1e6
     );
+    // the issue asks for 5 %; measured 2e-5 (the loop's settling after the ramp)
     assert!(
-        (e / e_theory - 1.0).abs() < 0.05,
+        (e / e_theory - 1.0).abs() < 1e-3,
         "e = {e} vs v/K_v = {e_theory}"
     );
     let (e_ff, _, _) = cruise_following_error(1.0);

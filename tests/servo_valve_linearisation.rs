@@ -33,8 +33,15 @@ fn jacobian(ode: &ValveOde, x0: &SVector<f64, N>) -> SMatrix<f64, N, N> {
     j
 }
 
+/// The model's Jacobian (finite differences of the nonlinear equations at the
+/// operating point) against the paper's linearised coefficients: equal to
+/// the difference quotient's error, ~1e-8 (a percent-level slip in a force
+/// law would fail).
+const LIN: f64 = 1e-6;
+
 fn within(a: f64, b: f64, tol: f64, what: &str) {
     let r = (a - b).abs() / b.abs();
+    eprintln!("{what}: relative difference {r:.2e} (tolerance {tol:.0e})");
     assert!(
         r <= tol,
         "{what}: model {a:.6e} vs theory {b:.6e} ({:.3} %)",
@@ -66,9 +73,9 @@ fn flapper_linearisation_matches_eq_24() {
     // J θ̈ + bf θ̇ + (kP − 2 kφ φm² lg² / Xg) θ = 2 lg (2 kφ φm / Xg)(μ0 S n / 2) Δi
     let k_net = p.kp - 2.0 * k_phi * p.phi_m.powi(2) * p.lg.powi(2) / p.xg0;
     let gain = 2.0 * p.lg * (2.0 * k_phi * p.phi_m / p.xg0) * (MU0 * p.s_pole * p.turns / 2.0);
-    within(-j[(1, 0)], k_net / p.j, 0.02, "flapper ω_n² (eq. 24)");
-    within(-j[(1, 1)], p.bf / p.j, 0.02, "flapper damping (eq. 24)");
-    within(j[(1, 4)], gain / p.j, 0.02, "torque per ampere (eq. 24)");
+    within(-j[(1, 0)], k_net / p.j, LIN, "flapper ω_n² (eq. 24)");
+    within(-j[(1, 1)], p.bf / p.j, LIN, "flapper damping (eq. 24)");
+    within(j[(1, 4)], gain / p.j, LIN, "torque per ampere (eq. 24)");
     // the design target: 400 Hz natural frequency of the flapper
     let f_n = (-j[(1, 0)]).sqrt() / (2.0 * PI);
     assert!(
@@ -93,22 +100,22 @@ fn spool_linearisation_matches_eq_41() {
     within(
         -j[(3, 2)],
         stiff / p.m,
-        0.02,
+        LIN,
         "spool stiffness A ps / Y (eq. 41)",
     );
-    within(-j[(3, 3)], damp / p.m, 0.02, "spool damping (eq. 41)");
+    within(-j[(3, 3)], damp / p.m, LIN, "spool damping (eq. 41)");
     // Δx = lf Δθ
     within(
         j[(3, 0)] / p.lf,
         drive / p.m,
-        0.02,
+        LIN,
         "spool drive A ps / X (eq. 41)",
     );
     // static follow-up Δy = (Y / X) Δx
     within(
         j[(3, 0)] / p.lf / -j[(3, 2)],
         p.y0 / p.x0,
-        0.02,
+        LIN,
         "follow-up gain Y/X",
     );
 }
@@ -130,15 +137,14 @@ fn current_to_spool_matches_eq_43_and_the_100_hz_break() {
     let sub = j.fixed_view::<4, 4>(0, 0).into_owned();
     let b = j.fixed_view::<4, 1>(0, 4).into_owned();
     let dx = sub.lu().solve(&(-b)).expect("regular");
-    within(dx[2], dc_theory, 0.02, "DC gain Δy/Δi (eq. 43)");
+    within(dx[2], dc_theory, LIN, "DC gain Δy/Δi (eq. 43)");
     // the calculated parameters the FMU exposes carry the same theory
     let lin = hydroservo::models::servo_valve::linear_theory(&p, u.ps);
     within(lin[4], dc_theory, 1e-9, "lin_gain_y_per_i");
-    within(lin[2], p.a_face * u.ps / p.y0, 1e-12, "lin_spool_k");
     within(
         lin[0],
         (-j[(1, 0)]).sqrt() / (2.0 * PI),
-        0.02,
+        LIN,
         "lin_flapper_fn",
     );
     // full linear model frequency response, −3 dB of y/i

@@ -177,6 +177,9 @@ fn step_response(rel_tol: f64, h: f64, compressible: bool) -> Vec<f64> {
         s.do_step(t, h).unwrap();
         ys.push(get(&mut s, V::y_spool));
     }
+    // the step must have been applied (a flat run would compare trivially)
+    let last = ys.last().copied().unwrap_or(0.0);
+    assert!(last > 30e-6, "spool after the 10 mA step: {last} m");
     ys
 }
 

@@ -87,9 +87,22 @@ pub fn film(p: &GuideParams, u: &Inputs, h: f64, t: f64) -> f64 {
     p.h0 + h - surface(p, u, t).0
 }
 
-/// Pressures (P2, P2′, P3, cavitating) for state `x`.
+/// Pressures (P2, P2′, P3, cavitating) for state `x` at time `t`.
 #[inline]
 pub fn pressures(p: &GuideParams, u: &Inputs, x: &State, t: f64) -> (f64, f64, f64, bool) {
+    let (w, w_dot) = surface(p, u, t);
+    pressures_at(p, u, x, p.h0 + x[0] - w, w_dot)
+}
+
+/// [`pressures`] for a known film thickness `hf` and guide-surface rate `w_dot`.
+#[inline]
+fn pressures_at(
+    p: &GuideParams,
+    u: &Inputs,
+    x: &State,
+    hf: f64,
+    w_dot: f64,
+) -> (f64, f64, f64, bool) {
     if p.compressible {
         let c = x[4] <= P_VACUUM || x[5] <= P_VACUUM || x[6] <= P_VACUUM;
         return (
@@ -102,8 +115,7 @@ pub fn pressures(p: &GuideParams, u: &Inputs, x: &State, t: f64) -> (f64, f64, f
     let gap = nozzle_gap(p, u, x[0]);
     let (p2, p2b, c1) = detector::face_pressures(p, u.ps, gap, x[3]);
     // squeeze: the film changes at Ḣ = ḣ − ẇ (eqs. (23), (25))
-    let w_dot = surface(p, u, t).1;
-    let (p3, c2) = pad::pocket_pressure(p, u.ps, x[2], film(p, u, x[0], t), x[1] - w_dot);
+    let (p3, c2) = pad::pocket_pressure(p, u.ps, x[2], hf, x[1] - w_dot);
     (p2, p2b, p3, c1 || c2)
 }
 
@@ -117,8 +129,9 @@ impl OdeSystem<N> for GuideOde<'_> {
     #[inline]
     fn rhs(&self, t: f64, x: &State) -> State {
         let (p, u) = (self.p, &self.u);
-        let (p2, p2b, p3, _) = pressures(p, u, x, t);
-        let hf = film(p, u, x[0], t);
+        let (w, w_dot) = surface(p, u, t);
+        let hf = p.h0 + x[0] - w;
+        let (p2, p2b, p3, _) = pressures_at(p, u, x, hf, w_dot);
         let mut dx = State::zeros();
         dx[0] = x[1];
         dx[1] = pad::table_acceleration(p, hf, p3, x[1], u.f_ext);
@@ -141,7 +154,7 @@ impl OdeSystem<N> for GuideOde<'_> {
             let rates = [
                 ks * (q1 - q2 - p.a1 * x[3] - leak),
                 ks * (q1b - q2b + p.a1 * x[3] + leak),
-                kp * (q3 - q4 - p.a4() * (x[1] - surface(p, u, t).1)),
+                kp * (q3 - q4 - p.a4() * (x[1] - w_dot)),
             ];
             for (k, r) in rates.into_iter().enumerate() {
                 // cavitation: a pressure at absolute vacuum cannot fall further

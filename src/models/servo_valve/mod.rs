@@ -267,8 +267,7 @@ pub fn linear_theory(p: &ValveParams, ps: f64) -> [f64; 5] {
     let k_s = p.a_face * ps / p.y0;
     let c_s = p.b
         + p.a_face.powi(2) * (p.rho * ps).sqrt() / (std::f64::consts::PI * p.alpha1 * p.d1 * p.x0);
-    let theta_per_i =
-        2.0 * p.lg * p.k_phi() * p.phi_m * 2.0 * torque_motor::coil_flux(p, 1.0) / k_net;
+    let theta_per_i = torque_motor::static_angle(p, 1.0);
     let gain = theta_per_i * p.lf * p.y0 / p.x0;
     [fn_hz, zeta, k_s, c_s, gain]
 }
