@@ -69,3 +69,28 @@ def new_slave(md, unzipdir, name="inst", logger=None):
     else:
         slave.instantiate(callbacks=logger)
     return slave
+
+
+@pytest.fixture(scope="session")
+def guide_fmu():
+    """The HydrostaticGuide FMU unpacked once for the session (guide_sim.GuideFMU)."""
+    from fmpy import extract
+
+    from guide_sim import GuideFMU
+
+    d = tempfile.mkdtemp(prefix="guide_")
+    extract(str(fmu_file("HydrostaticGuide")), d)
+    yield GuideFMU(d)
+    shutil.rmtree(d, ignore_errors=True)
+
+
+@pytest.fixture
+def log():
+    """Records every message the FMUs send through the fmpy logger proxy."""
+    from fmi_log import LogRecorder, make_callbacks, restore_print_logger
+
+    rec = LogRecorder()
+    rec.callbacks = make_callbacks(rec)
+    yield rec
+    # hand the proxy back to fmpy's printing logger for tests in other files
+    restore_print_logger()

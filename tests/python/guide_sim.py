@@ -12,26 +12,11 @@ FMU sees.
 Paper B) in Python from the FMU's own start values and its calculated
 operating-point parameters, independently of the Rust implementation, with
 the true dQ4/dP3 for C7 (no stray P30).
-
-The logger plumbing (`LogRecorder`, `make_callbacks`, `restore_print_logger`)
-follows test_fmi_behaviour.py: fmpy's native logger proxy formats the
-variadic message and hands it to one process-wide Python callback.
 """
 
-import ctypes
 import math
 
 import numpy as np
-from fmpy import calloc, free
-from fmpy.fmi1 import printLogMessage
-from fmpy.fmi2 import (
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    fmi2Error,
-)
-from fmpy.logging import addLoggerProxy
 
 from conftest import fmu_file, new_slave
 
@@ -349,7 +334,3 @@ def step_metrics(t, y, y_final):
     return dict(overshoot=float(overshoot), t_settle=float(t_settle),
                 t_rise=float(crossing(0.9) - crossing(0.1)))
 
-
-# ---------------------------------------------------------------- logging
-
-from fmi_log import LogRecorder, make_callbacks, restore_print_logger  # noqa: E402,F401

@@ -13,7 +13,7 @@ generated inside the FMU and is continuous within a step.
 
 import numpy as np
 
-from conftest import KGF_CM2, MA, new_slave
+from conftest import KGF_CM2, new_slave
 
 P_S_RATED = 70.0 * KGF_CM2  # Pa, the paper's rated supply
 

@@ -23,22 +23,13 @@ import random
 import struct
 
 import pytest
-from fmpy import calloc, free
-from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
     fmi2Error,
-    fmi2False,
     fmi2FMUstate,
     fmi2LastSuccessfulTime,
     fmi2OK,
     fmi2Warning,
 )
-from fmpy.fmi1 import printLogMessage
-from fmpy.logging import addLoggerProxy
 
 from conftest import KGF_CM2, L_MIN, MA, new_slave
 
@@ -58,16 +49,6 @@ LOG_CATEGORIES = [
 
 
 from fmi_checks import assert_error_logged, assert_refused, first_difference, step_range  # noqa: E402,F401
-from fmi_log import LogRecorder, make_callbacks, restore_print_logger  # noqa: E402
-
-
-@pytest.fixture
-def log():
-    rec = LogRecorder()
-    rec.callbacks = make_callbacks(rec)
-    yield rec
-    # hand the proxy back to fmpy's printing logger for tests in other files
-    restore_print_logger()
 
 
 @pytest.fixture

@@ -17,30 +17,18 @@ import tempfile
 
 import pytest
 from fmpy import extract
-from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import fmi2Error, fmi2False, fmi2LastSuccessfulTime
+from fmpy.fmi2 import fmi2LastSuccessfulTime
 
 from conftest import KGF_CM2, fmu_file
 from fmi_checks import assert_error_logged, assert_refused, first_difference, step_range  # noqa: F401
-from guide_sim import KGF, UM, GuideFMU, LogRecorder, make_callbacks, restore_print_logger
+from guide_sim import KGF, UM
 
 from fmi_checks import H  # noqa: E402  (communication step [s])
 
 
 @pytest.fixture(scope="module")
-def gfmu():
-    d = tempfile.mkdtemp(prefix="guide_fmi_")
-    extract(str(fmu_file("HydrostaticGuide")), d)
-    yield GuideFMU(d)
-    shutil.rmtree(d, ignore_errors=True)
-
-
-@pytest.fixture
-def log():
-    rec = LogRecorder()
-    rec.callbacks = make_callbacks(rec)
-    yield rec
-    restore_print_logger()
+def gfmu(guide_fmu):
+    return guide_fmu
 
 
 @pytest.fixture

@@ -14,12 +14,9 @@ tables (Bode errors, load ratios, ...).
 """
 
 import math
-import shutil
-import tempfile
 
 import numpy as np
 import pytest
-from fmpy import extract
 from fmpy.fmi2 import fmi2Warning
 from fmpy.validation import validate_fmu
 from scipy import signal
@@ -30,17 +27,13 @@ from guide_sim import (
     KGF,
     UM,
     Guide,
-    GuideFMU,
-    LogRecorder,
     db,
     extended_response,
     g1,
     g2,
     linear_theory,
-    make_callbacks,
     open_loop_response,
     phase_deg,
-    restore_print_logger,
     sine_fit,
     static_film_change,
     step_metrics,
@@ -53,11 +46,8 @@ PAPER_P30 = 2.22 * KGF_CM2  # measured pocket pressure at Y0, H0
 
 
 @pytest.fixture(scope="module")
-def fmu():
-    d = tempfile.mkdtemp(prefix="guide_")
-    extract(str(fmu_file("HydrostaticGuide")), d)
-    yield GuideFMU(d)
-    shutil.rmtree(d, ignore_errors=True)
+def fmu(guide_fmu):
+    return guide_fmu
 
 
 @pytest.fixture(scope="module")
@@ -75,14 +65,6 @@ def par(fmu):
 def lt(par):
     """The self-consistent linear theory (model operating point, true C7)."""
     return linear_theory(par)
-
-
-@pytest.fixture
-def log():
-    rec = LogRecorder()
-    rec.callbacks = make_callbacks(rec)
-    yield rec
-    restore_print_logger()
 
 
 def events(log, instance, word):
@@ -631,17 +613,25 @@ def test_squeeze_needs_the_guide_motion_within_a_step(fmu, lt):
 
 def test_input_derivative_rules(fmu):
     """Only first derivatives of inputs are accepted; others are errors that change nothing."""
-    from fmpy.fmi1 import FMICallException
+    from fmi_checks import assert_refused
 
-    with Guide(fmu, outputs=("h_table",)) as g:
-        vr = g.vr
-        with pytest.raises(FMICallException):
-            g.slave.setRealInputDerivatives([vr["w_guide"]], [2], [1.0])
-        with pytest.raises(FMICallException):
-            g.slave.setRealInputDerivatives([vr["H0"]], [1], [1.0])
-        with pytest.raises(FMICallException):
-            g.slave.setRealInputDerivatives([vr["w_guide"]], [1], [float("nan")])
-        g.slave.setRealInputDerivatives([vr["w_guide"]], [1], [1e-4])
-        g.slave.doStep(0.0, 1e-3)
-        # the guide rose 0.1 um during the step: the film is thinner than the held value says
-        assert g.get("h_table") > 0.0
+    def one_step(derivative, refused_first=False):
+        with Guide(fmu, outputs=("h_table",)) as g:
+            vr = g.vr
+            if refused_first:
+                assert_refused(lambda: g.slave.setRealInputDerivatives([vr["w_guide"]], [2], [1.0]))
+                assert_refused(lambda: g.slave.setRealInputDerivatives([vr["H0"]], [1], [1.0]))
+                assert_refused(lambda: g.slave.setRealInputDerivatives(
+                    [vr["w_guide"], vr["w_guide"]], [1, 1], [1e-4, float("nan")]))
+            if derivative is not None:
+                g.slave.setRealInputDerivatives([vr["w_guide"]], [1], [derivative])
+            g.slave.doStep(0.0, 1e-3)
+            return g.get("h_table")
+
+    held = one_step(None)
+    rising = one_step(1e-4)
+    # refused calls (even one whose first entry was valid) left nothing behind
+    assert one_step(1e-4, refused_first=True) == rising
+    assert one_step(None, refused_first=True) == held
+    # the guide rose 0.1 um during the step: the squeezed film lifts the table
+    assert rising - held > 1e-10, (rising, held)

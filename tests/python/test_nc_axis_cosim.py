@@ -98,13 +98,12 @@ def test_rust_demo_is_the_same_gauss_seidel_master(rust_demo, fmpy_gs):
     assert "overshoot" in rust_demo["summary"] and "positioning time" in rust_demo["summary"]
 
 
-def test_libcosim_runs_the_jacobi_algorithm(libcosim):
+def test_libcosim_runs_the_jacobi_algorithm(libcosim, fmpy_gs):
     # the fmpy master in Jacobi mode reproduces libcosim closely, closer than
     # the Gauss-Seidel run does (its extra one-step delay shows in i_cmd)
     ja = nc_axis_fmpy.run(H, 8.0, SSP, jacobi=True)
-    gs = nc_axis_fmpy.run(H, 8.0, SSP)
     d_ja = np.abs(ja["H_film"][1:] - libcosim["H_film"]).max()
-    d_gs = np.abs(gs["H_film"][1:] - libcosim["H_film"]).max()
+    d_gs = np.abs(fmpy_gs["H_film"] - libcosim["H_film"]).max()
     assert d_ja < 0.1 * d_gs, (d_ja, d_gs)
 
 

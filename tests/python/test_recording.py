@@ -3,8 +3,6 @@ on which timeline, that it matches what the host received, and that every
 failure is harmless."""
 
 import os
-import subprocess
-import threading
 import time
 
 import numpy as np
@@ -63,7 +61,9 @@ def test_recording_holds_every_series_one_row_per_step_equal_to_the_host_values(
         # the values equal what fmpy received, in the declared display unit
         got = np.interp(t, res["time"], res[name]) * factors[name]
         assert np.allclose(v, got, rtol=1e-6, atol=1e-9 * max(1.0, np.abs(got).max())), name
-        assert table[name].unit in df[f"{entity}:SeriesLines:names"].dropna().iloc[0][0] or factors[name] != 1.0
+        # the series is named with the display unit its values are in
+        shown = table[name].displayUnit or table[name].unit
+        assert df[f"{entity}:SeriesLines:names"].dropna().iloc[0][0] == f"{name} [{shown}]", name
     # the host's calls are logged with their status
     from recording_util import texts
 
@@ -84,10 +84,6 @@ def test_environment_variable_switches_recording_on(valve, tmp_path, monkeypatch
 
 def test_unwritable_path_warns_and_changes_nothing(valve, tmp_path):
     messages = []
-
-    def logger(msg):
-        messages.append(msg)
-
     ref = run(valve, "")
     res = simulate_fmu(str(valve), fmi_type="CoSimulation", stop_time=0.15, step_size=1e-3, output_interval=1e-3,
                        input=STEP, output=OUTS, start_values={"rerun_recording": "/nonexistent_dir/x/rec.rrd"},
@@ -153,8 +149,6 @@ def _threads():
 def test_load_simulate_free_unload_twenty_times(valve, md, tmp_path):
     """With logging on, every cycle ends its threads, writes a complete file and
     the library can be unloaded; nothing hangs."""
-    from fmpy import free, freeLibrary  # noqa: F401  (fmpy frees on freeInstance)
-
     unzip = extract(str(valve), str(tmp_path / "fmu"))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     before = _threads()
@@ -170,8 +164,7 @@ def test_load_simulate_free_unload_twenty_times(valve, md, tmp_path):
         for n in range(30):
             s.doStep(n * 1e-3, 1e-3)
         s.terminate()
-        s.freeInstance()
-        freeLibrary(s.dll._handle)
+        s.freeInstance()  # fmpy also unloads the library (dlclose) here
     assert time.time() - t0 < 60
     # give joined threads a moment to disappear from /proc
     for _ in range(50):

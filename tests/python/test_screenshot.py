@@ -5,7 +5,6 @@ panels are drawn."""
 import os
 import subprocess
 
-import numpy as np
 import pytest
 
 from conftest import FMU_DIR
