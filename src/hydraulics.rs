@@ -42,11 +42,39 @@ pub fn smooth_opening(u: f64, c: f64) -> f64 {
     0.5 * (u + (u * u + c * c).sqrt())
 }
 
-/// Viscous radial flow between parallel discs (annular land, outer radius
-/// `r_out`, inner `r_in`, gap `h`, viscosity `eta`): Q = π h³ Δp / (6 η ln(r_out/r_in)).
+/// Conductance of viscous radial flow between parallel discs (annular land,
+/// outer radius `r_out`, inner `r_in`, gap `h`, viscosity `eta`):
+/// Q = G·Δp, G = π h³ / (6 η ln(r_out/r_in)).
 #[inline]
-pub fn radial_slit_flow(h: f64, dp: f64, eta: f64, r_out: f64, r_in: f64) -> f64 {
-    std::f64::consts::PI * h * h * h * dp / (6.0 * eta * (r_out / r_in).ln())
+pub fn radial_slit_conductance(h: f64, eta: f64, r_out: f64, r_in: f64) -> f64 {
+    std::f64::consts::PI * h * h * h / (6.0 * eta * (r_out / r_in).ln())
+}
+
+/// Rate of a pressure state at or below the vacuum floor: it cannot fall further.
+#[inline]
+pub fn floored_rate(state: f64, rate: f64) -> f64 {
+    if state <= crate::units::P_VACUUM && rate < 0.0 {
+        0.0
+    } else {
+        rate
+    }
+}
+
+/// One-sided end stop beyond ±`y_stop`: spring `k` plus critical damping for
+/// mass `m`; a contact can push, never pull. 0 off the stops.
+#[inline]
+pub fn end_stop_force(y: f64, v: f64, y_stop: f64, k: f64, m: f64) -> f64 {
+    let pen = y.abs() - y_stop;
+    if pen <= 0.0 {
+        return 0.0;
+    }
+    let c = 2.0 * (k * m).sqrt();
+    let f = -y.signum() * k * pen - c * v;
+    if y > 0.0 {
+        f.min(0.0)
+    } else {
+        f.max(0.0)
+    }
 }
 
 /// Pressure build-up in a chamber: dp/dt = β/V · (net inflow).
@@ -107,8 +135,8 @@ mod tests {
 
     #[test]
     fn radial_slit_flow_is_cubic_in_gap() {
-        let q1 = radial_slit_flow(50e-6, 1e5, 0.014, 4e-3, 1.5e-3);
-        let q2 = radial_slit_flow(100e-6, 1e5, 0.014, 4e-3, 1.5e-3);
+        let q1 = radial_slit_conductance(50e-6, 0.014, 4e-3, 1.5e-3) * 1e5;
+        let q2 = radial_slit_conductance(100e-6, 0.014, 4e-3, 1.5e-3) * 1e5;
         assert!((q2 / q1 - 8.0).abs() < 1e-12);
         let expect =
             std::f64::consts::PI * (50e-6f64).powi(3) * 1e5 / (6.0 * 0.014 * (4.0f64 / 1.5).ln());

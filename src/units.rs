@@ -25,6 +25,8 @@ pub const MAXWELL: f64 = 1e-8;
 pub const MU0: f64 = 4.0e-7 * std::f64::consts::PI;
 /// Standard atmosphere [Pa]: gauge pressures cannot go below −1 atm.
 pub const P_ATM: f64 = 101_325.0;
+/// Absolute vacuum as a gauge pressure [Pa]: the floor of every pressure state.
+pub const P_VACUUM: f64 = -P_ATM;
 
 /// One SI unit: name, SI base exponents (kg, m, s, A) and display units.
 pub struct UnitDef {

@@ -2,7 +2,6 @@
 
 use super::instance::{log_raw, Instance, StateBox, INSTANCE_MAGIC, STATE_MAGIC};
 use super::types::*;
-use crate::model_description::LOG_CATEGORIES;
 use crate::registry;
 use crate::simulation::{CallError, Phase};
 use libc::size_t;
@@ -181,9 +180,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         }
         let on = loggingOn != FMI2_FALSE;
-        let mut categories = [on; LOG_CATEGORIES.len()];
-        categories[4] = true;
-        categories[5] = true;
+        let categories = super::instance::categories_when(on);
         let inst = Box::new(Instance {
             magic: INSTANCE_MAGIC,
             name,
@@ -775,16 +772,17 @@ pub unsafe extern "C" fn fmi2DoStep(
             }
             if inst.category_enabled("logSolver") {
                 if let (Some(a), Some(b)) = (before, inst.slave.solver_stats()) {
+                    let d = b.since(&a);
                     inst.log(
                         FMI2_OK,
                         "logSolver",
                         &format!(
                             "t = {}: {} steps accepted, {} rejected, {} RHS evaluations, last h = {:.3e} s",
                             inst.slave.time(),
-                            b.accepted - a.accepted,
-                            b.rejected - a.rejected,
-                            b.rhs_evals - a.rhs_evals,
-                            b.last_h
+                            d.accepted,
+                            d.rejected,
+                            d.rhs_evals,
+                            d.last_h
                         ),
                     );
                 }

@@ -170,13 +170,15 @@ impl Instance {
         let Ok(values) = slave.get_real(r.wanted()) else {
             return;
         };
-        let after = slave.solver_stats().unwrap_or_default();
-        let b = before.unwrap_or_default();
+        let d = slave
+            .solver_stats()
+            .unwrap_or_default()
+            .since(&before.unwrap_or_default());
         let solver = StepSolver {
-            last_h: after.last_h,
-            accepted: after.accepted.saturating_sub(b.accepted),
-            rejected: after.rejected.saturating_sub(b.rejected),
-            rhs_evals: after.rhs_evals.saturating_sub(b.rhs_evals),
+            last_h: d.last_h,
+            accepted: d.accepted,
+            rejected: d.rejected,
+            rhs_evals: d.rhs_evals,
         };
         let t = slave.time();
         let scene = if r.scene_due(t) {
@@ -206,12 +208,7 @@ impl Instance {
     pub fn set_debug_logging(&mut self, on: bool, cats: &[String]) -> Result<(), CallError> {
         if cats.is_empty() {
             self.logging_on = on;
-            self.categories = [on; LOG_CATEGORIES.len()];
-            if !on {
-                // errors still explain non-OK returns
-                self.categories[4] = true;
-                self.categories[5] = true;
-            }
+            self.categories = categories_when(on);
             return Ok(());
         }
         let mut idx = Vec::with_capacity(cats.len());
@@ -238,4 +235,17 @@ impl Instance {
         }
         Ok(())
     }
+}
+
+/// The log categories when logging is switched on or off as a whole:
+/// `logStatusError` and `logStatusFatal` stay on, so a non-OK return is
+/// always explained.
+pub fn categories_when(on: bool) -> [bool; LOG_CATEGORIES.len()] {
+    let mut c = [on; LOG_CATEGORIES.len()];
+    for (k, (name, _)) in LOG_CATEGORIES.iter().enumerate() {
+        if matches!(*name, "logStatusError" | "logStatusFatal") {
+            c[k] = true;
+        }
+    }
+    c
 }

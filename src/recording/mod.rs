@@ -48,10 +48,8 @@ pub struct Placement {
 pub struct Recorder {
     #[cfg(feature = "rerun")]
     sink: sink::RerunSink,
-    model: &'static str,
     /// (value reference, display factor) of each logged series.
     logged: Vec<(u32, f64)>,
-    names: Vec<&'static str>,
     rows: Columns,
     solver: Columns,
     texts: Vec<TextRow>,
@@ -123,12 +121,7 @@ impl Recorder {
             )?;
             Ok(Recorder {
                 sink,
-                model,
                 logged: series.iter().map(|(vr, f, _)| (*vr, *f)).collect(),
-                names: series
-                    .iter()
-                    .filter_map(|(vr, _, _)| vars.get(*vr as usize).map(|v| v.name))
-                    .collect(),
                 rows: Columns::new(series.len(), BATCH_ROWS),
                 solver: Columns::new(4, BATCH_ROWS),
                 texts: Vec::with_capacity(BATCH_ROWS),
@@ -150,10 +143,6 @@ impl Recorder {
                 schematic: schematic::for_model(model),
             })
         }
-    }
-
-    pub fn model(&self) -> &'static str {
-        self.model
     }
 
     /// A text row: an FMI call, its status, an error or an event.
@@ -223,11 +212,6 @@ impl Recorder {
     pub fn scene_due(&self, t: f64) -> bool {
         self.schematic.is_some()
             && (t - self.last_scene >= SCENE_INTERVAL * (1.0 - 1e-9) || t < self.last_scene)
-    }
-
-    /// Names of the logged series, in order.
-    pub fn names(&self) -> &[&'static str] {
-        &self.names
     }
 
     /// Send what is buffered.

@@ -137,6 +137,20 @@ pub struct SolverStats {
     pub last_h: f64,
 }
 
+impl SolverStats {
+    /// The work done since `before` (counters differenced; `last_h` as now).
+    pub fn since(&self, before: &SolverStats) -> SolverStats {
+        SolverStats {
+            accepted: self.accepted.saturating_sub(before.accepted),
+            rejected: self.rejected.saturating_sub(before.rejected),
+            rhs_evals: self.rhs_evals.saturating_sub(before.rhs_evals),
+            jacobian_evals: self.jacobian_evals.saturating_sub(before.jacobian_evals),
+            lu_failures: self.lu_failures.saturating_sub(before.lu_failures),
+            last_h: self.last_h,
+        }
+    }
+}
+
 /// Why [`Rodas4::integrate`] stopped before reaching `t1`.
 ///
 /// In every case the state passed in holds the last accepted (finite) state.

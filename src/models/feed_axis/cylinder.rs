@@ -66,14 +66,11 @@ pub fn pressure_rates(
         crate::hydraulics::chamber_pressure_rate(p.beta, va, q_a - p.a_a * v - q_li - q_lea);
     let rate_b =
         crate::hydraulics::chamber_pressure_rate(p.beta, vb, q_b + p.a_b * v + q_li - q_leb);
-    let floor = |state: f64, rate: f64| {
-        if state <= P_VACUUM && rate < 0.0 {
-            0.0
-        } else {
-            rate
-        }
-    };
-    (floor(pa_state, rate_a), floor(pb_state, rate_b))
+    use crate::hydraulics::floored_rate;
+    (
+        floored_rate(pa_state, rate_a),
+        floored_rate(pb_state, rate_b),
+    )
 }
 
 /// Net hydraulic force on the piston towards +x: p_A·A_A − p_B·A_B [N].

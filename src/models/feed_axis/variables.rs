@@ -6,7 +6,7 @@
 //! `K_v` [1/s] and `K_q` [m/(s·A)] carry no `unit` attribute: `units.rs`
 //! defines neither `1/s` nor `m/(s.A)` yet (their descriptions name the unit).
 
-use crate::units::{CM, KGF_PER_CM2, L_PER_MIN, MA, MM, P_ATM, UM};
+use crate::units::{CM, KGF_PER_CM2, L_PER_MIN, MA, MM, UM};
 use crate::variable_table;
 use crate::variables::{Causality::*, Start, Variability::*};
 
@@ -173,5 +173,4 @@ variable_table! {
         description: "End-stop contact force on the piston (positive pushes towards +x; 0 off the stops)", entity: "/axis/cylinder/F_stop" },
 }
 
-/// The pressure floor: absolute vacuum (gauge).
-pub const P_VACUUM: f64 = -P_ATM;
+pub use crate::units::P_VACUUM;

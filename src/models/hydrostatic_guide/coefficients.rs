@@ -4,7 +4,7 @@
 //! operating point. All values SI; [`Coefficients::in_paper_units`] converts.
 
 use super::params::GuideParams;
-use crate::units::{CM, KGF, KGF_PER_CM2};
+use crate::units::KGF_PER_CM2;
 use std::f64::consts::PI;
 
 /// An operating point of the linear theory.
@@ -131,19 +131,6 @@ impl Coefficients {
         }
     }
 }
-
-/// Open-loop G1(jω) = K1/(T1 jω + 1) (eq. (16)) and G2(jω) = 1/(A (jω)² + B jω + C) (eq. (34)).
-pub fn g1(c: &Coefficients, w: f64) -> nalgebra::Complex<f64> {
-    nalgebra::Complex::new(c.k1, 0.0) / nalgebra::Complex::new(1.0, c.t1 * w)
-}
-
-pub fn g2(c: &Coefficients, w: f64) -> nalgebra::Complex<f64> {
-    nalgebra::Complex::new(1.0, 0.0) / nalgebra::Complex::new(c.c - c.a * w * w, c.b * w)
-}
-
-/// Paper units helpers (used by docs and tests).
-pub const PAPER_CM: f64 = CM;
-pub const PAPER_KGF: f64 = KGF;
 
 /// HTML table: the printed coefficients, their recomputation with the paper's
 /// own choices, and the self-consistent values at the model's operating point.

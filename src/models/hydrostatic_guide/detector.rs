@@ -27,10 +27,19 @@ pub fn k_restrictor_2p(p: &GuideParams) -> f64 {
     p.alpha2 * PI * p.d2p * p.xp * (2.0 / p.rho).sqrt()
 }
 
+/// Orifice ① flow Q1 = k·√(Ps − P2), eq. (1) (regularised near zero Δp).
+pub fn q_orifice_1(p: &GuideParams, ps: f64, p2: f64) -> f64 {
+    k_orifice_1(p) * crate::hydraulics::signed_sqrt_reg(ps - p2, DP_REG)
+}
+
+/// Orifice ①′ flow Q1′ = k′·√(Ps − P2′), eq. (8).
+pub fn q_orifice_1p(p: &GuideParams, ps: f64, p2b: f64) -> f64 {
+    k_orifice_1p(p) * crate::hydraulics::signed_sqrt_reg(ps - p2b, DP_REG)
+}
+
 /// Nozzle land conductance: Q2 = πX³·P2 / (6η·ln(R20/R2i)), eq. (2).
 pub fn nozzle_conductance(p: &GuideParams, gap: f64) -> f64 {
-    let x = gap.max(0.0);
-    PI * x * x * x / (6.0 * p.eta * (p.r20 / p.r2i).ln())
+    crate::hydraulics::radial_slit_conductance(gap.max(0.0), p.eta, p.r20, p.r2i)
 }
 
 /// P2 for nozzle gap `gap` and face displacement flow `q_face` = A1·ẏ (eqs. (1), (2), (5), (10)).
@@ -113,16 +122,6 @@ pub fn face_pressures(p: &GuideParams, ps: f64, gap: f64, v: f64) -> (f64, f64, 
 
 /// Spool acceleration, eq. (11): ms·ÿ = A1·(P2 − P2′) − 2k·y − preload − stops.
 pub fn spool_acceleration(p: &GuideParams, p2: f64, p2b: f64, y: f64, v: f64) -> f64 {
-    let mut f = p.a1 * (p2 - p2b) - 2.0 * p.k * y - p.preload;
-    let pen = y.abs() - p.y_stop;
-    if pen > 0.0 {
-        let c = 2.0 * (STOP_STIFFNESS * p.ms).sqrt();
-        let stop = -y.signum() * STOP_STIFFNESS * pen - c * v;
-        f += if y > 0.0 {
-            stop.min(0.0)
-        } else {
-            stop.max(0.0)
-        };
-    }
-    f / p.ms
+    let stop = crate::hydraulics::end_stop_force(y, v, p.y_stop, STOP_STIFFNESS, p.ms);
+    (p.a1 * (p2 - p2b) - 2.0 * p.k * y - p.preload + stop) / p.ms
 }

@@ -139,11 +139,9 @@ impl OdeSystem<N> for GuideOde<'_> {
         dx[3] = detector::spool_acceleration(p, p2, p2b, x[2], x[3]);
         if p.compressible {
             let gap = nozzle_gap(p, u, x[0]);
-            let q1 = detector::k_orifice_1(p)
-                * crate::hydraulics::signed_sqrt_reg(u.ps - p2, detector::DP_REG);
+            let q1 = detector::q_orifice_1(p, u.ps, p2);
             let q2 = detector::nozzle_conductance(p, gap) * p2;
-            let q1b = detector::k_orifice_1p(p)
-                * crate::hydraulics::signed_sqrt_reg(u.ps - p2b, detector::DP_REG);
+            let q1b = detector::q_orifice_1p(p, u.ps, p2b);
             let q2b = detector::k_restrictor_2p(p)
                 * crate::hydraulics::signed_sqrt_reg(p2b, detector::DP_REG);
             let leak = p.leakage * (p2 - p2b);
@@ -158,11 +156,7 @@ impl OdeSystem<N> for GuideOde<'_> {
             ];
             for (k, r) in rates.into_iter().enumerate() {
                 // cavitation: a pressure at absolute vacuum cannot fall further
-                dx[4 + k] = if x[4 + k] <= P_VACUUM && r < 0.0 {
-                    0.0
-                } else {
-                    r
-                };
+                dx[4 + k] = crate::hydraulics::floored_rate(x[4 + k], r);
             }
         }
         dx
@@ -307,10 +301,8 @@ impl Model for HydrostaticGuide {
         let (p2, p2b, p3, _) = pressures(p, &u, &x, u.t0);
         let hf = film(p, &u, x[0], u.t0);
         let q3 = pad::port_flow(p, u.ps, x[2], p3);
-        let q1 = detector::k_orifice_1(p)
-            * crate::hydraulics::signed_sqrt_reg(u.ps - p2, detector::DP_REG);
-        let q1b = detector::k_orifice_1p(p)
-            * crate::hydraulics::signed_sqrt_reg(u.ps - p2b, detector::DP_REG);
+        let q1 = detector::q_orifice_1(p, u.ps, p2);
+        let q1b = detector::q_orifice_1p(p, u.ps, p2b);
         let mut set = |v: G, value: f64| store.set_real(v as u32, value);
         set(G::P20, p.p20);
         set(G::P20_prime, p.p20p);

@@ -5,7 +5,6 @@
 use super::params::GuideParams;
 use super::variables::{H_CONTACT, P_VACUUM};
 use crate::hydraulics::{node_pressure, smooth_opening, Drain};
-use std::f64::consts::PI;
 
 /// Regularisation band of the √Δp law of the ports [Pa].
 pub const DP_REG: f64 = 100.0;
@@ -25,8 +24,7 @@ pub fn port_opening(p: &GuideParams, y: f64) -> f64 {
 
 /// Film conductance: Q4 = π·H³·P3 / (6η·ln(R40/R4i)), eq. (21).
 pub fn film_conductance(p: &GuideParams, film: f64) -> f64 {
-    let h = film.max(0.0);
-    PI * h * h * h / (6.0 * p.eta * (p.r40 / p.r4i).ln())
+    crate::hydraulics::radial_slit_conductance(film.max(0.0), p.eta, p.r40, p.r4i)
 }
 
 pub fn film_flow(p: &GuideParams, film: f64, p3: f64) -> f64 {

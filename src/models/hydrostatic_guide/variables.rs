@@ -1,7 +1,7 @@
 //! The HydrostaticGuide variable table (Takeshita, Katsuki & Komori, 1964).
 //! Start values are Table 1 of the paper converted to SI once, here.
 
-use crate::units::{CM, KGF, KGF_PER_CM2, P_ATM, UM};
+use crate::units::{CM, KGF, KGF_PER_CM2, UM};
 use crate::variable_table;
 use crate::variables::{Causality::*, Start, Variability::*};
 
@@ -171,7 +171,6 @@ variable_table! {
         description: "Table height minus the standard straight surface (h - z_ref)", entity: "/guide/table/straightness_error", depends_on: &["z_ref"] },
 }
 
-/// The pressure floor: absolute vacuum (gauge).
-pub const P_VACUUM: f64 = -P_ATM;
+pub use crate::units::P_VACUUM;
 /// Contact roughness of the film [m]: the pad touches the guide below this.
 pub const H_CONTACT: f64 = 1.0 * UM;

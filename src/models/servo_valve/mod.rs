@@ -12,9 +12,10 @@ pub mod pilot;
 pub mod torque_motor;
 pub mod variables;
 
+use crate::hydraulics::floored_rate;
 use crate::model::{Event, Model};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
-use crate::units::P_ATM;
+use crate::units::P_VACUUM;
 use crate::variables::Store;
 use nalgebra::SVector;
 use params::ValveParams;
@@ -78,8 +79,8 @@ pub struct ValveOde<'a> {
 #[inline]
 pub fn back_pressures(p: &ValveParams, u: &Inputs, x: &State) -> (f64, f64, bool) {
     if p.compressible {
-        let (a, b) = (x[5].max(-P_ATM), x[6].max(-P_ATM));
-        return (a, b, x[5] <= -P_ATM || x[6] <= -P_ATM);
+        let (a, b) = (x[5].max(P_VACUUM), x[6].max(P_VACUUM));
+        return (a, b, x[5] <= P_VACUUM || x[6] <= P_VACUUM);
     }
     let (left, right) = pilot::side_areas(p, p.lf * x[0], x[2]);
     let q_face = p.a_face * x[3];
@@ -108,16 +109,9 @@ impl OdeSystem<N> for ValveOde<'_> {
             let (q0r, q1r) = pilot::side_flows(p, &right, u.ps, u.pt, p0r);
             let k = p.beta / p.v_chamber;
             // continuity (28) with compressibility: V/β ṗ = Q0 − Q1 − A ẏ
-            let mut d0 = k * (q0 - q1 - p.a_face * v);
-            let mut d1 = k * (q0r - q1r + p.a_face * v);
-            if x[5] <= -P_ATM && d0 < 0.0 {
-                d0 = 0.0;
-            }
-            if x[6] <= -P_ATM && d1 < 0.0 {
-                d1 = 0.0;
-            }
-            dx[5] = d0;
-            dx[6] = d1;
+            // a chamber at absolute vacuum cannot fall further
+            dx[5] = floored_rate(x[5], k * (q0 - q1 - p.a_face * v));
+            dx[6] = floored_rate(x[6], k * (q0r - q1r + p.a_face * v));
         }
         dx
     }

@@ -3,7 +3,7 @@
 
 use super::params::{ValveParams, DP_REG, STOP_STIFFNESS};
 use crate::hydraulics::{node_pressure, signed_sqrt_reg, smooth_opening, Drain};
-use crate::units::P_ATM;
+use crate::units::P_VACUUM;
 
 /// Smallest geometric gap kept open by surface roughness [m].
 const MIN_GAP: f64 = 1e-8;
@@ -55,7 +55,7 @@ pub fn back_pressure(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, q_face: f
         pt,
         q_face,
         DP_REG,
-        -P_ATM,
+        P_VACUUM,
     )
 }
 
@@ -72,18 +72,7 @@ pub fn friction_force(p: &ValveParams, ps: f64, pt: f64, v: f64) -> f64 {
 /// End-stop contact force on the spool (stiff spring plus critical damping when engaged).
 #[inline]
 pub fn stop_force(p: &ValveParams, y: f64, v: f64) -> f64 {
-    let pen = y.abs() - p.y_stop;
-    if pen <= 0.0 {
-        return 0.0;
-    }
-    let c = 2.0 * (STOP_STIFFNESS * p.m).sqrt();
-    let f = -y.signum() * STOP_STIFFNESS * pen - c * v;
-    // a contact can push, never pull
-    if y > 0.0 {
-        f.min(0.0)
-    } else {
-        f.max(0.0)
-    }
+    crate::hydraulics::end_stop_force(y, v, p.y_stop, STOP_STIFFNESS, p.m)
 }
 
 /// Spool acceleration, eq. (30): m ÿ = A (p0 − p0′) − b ẏ − friction − stop.
