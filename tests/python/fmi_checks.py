@@ -45,3 +45,55 @@ def first_difference(a, b):
         if ra != rb:
             return i, ra, rb
     return None
+
+
+def twin_run(factory, vr, outputs, phase, bad_call, before, after, k_end):
+    """A victim (which gets `bad_call` in `phase`: "instantiated", "initmode"
+    or "step") and a control, stepped side by side: both get the input
+    setting `before` = (name, value) and 20 steps, then `after` and steps
+    20..k_end. Returns (victim, control, [victim outputs, control outputs])
+    of the later steps, which must agree exactly if the bad call changed nothing."""
+    victim, control = factory("victim"), factory("control")
+    for s in (victim, control):
+        s.setupExperiment(startTime=0.0)
+    if phase == "instantiated":
+        bad_call(victim)
+    for s in (victim, control):
+        s.enterInitializationMode()
+    if phase == "initmode":
+        bad_call(victim)
+    for s in (victim, control):
+        s.exitInitializationMode()
+        s.setReal([vr[before[0]]], [before[1]])
+        step_range(s, vr, outputs, 0, 20)
+    if phase == "step":
+        bad_call(victim)
+    res = []
+    for s in (victim, control):
+        s.setReal([vr[after[0]]], [after[1]])
+        res.append(step_range(s, vr, outputs, 20, k_end))
+    return victim, control, res
+
+
+def slave_factory(new):
+    """Generator behind the `factory` fixtures: yields make(name) -> an
+    instantiated slave from `new(name)`, with make.release(s) to free one
+    early; frees the rest at teardown."""
+    made = []
+
+    def make(name="inst"):
+        s = new(name)
+        made.append(s)
+        return s
+
+    def release(s):
+        made.remove(s)
+        s.freeInstance()
+
+    make.release = release
+    yield make
+    for s in reversed(made):
+        try:
+            s.freeInstance()
+        except Exception:
+            pass

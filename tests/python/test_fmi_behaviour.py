@@ -33,7 +33,6 @@ from fmpy.fmi2 import (
 
 from conftest import KGF_CM2, L_MIN, MA, new_slave
 
-from fmi_checks import H  # noqa: E402  (communication step [s])
 
 LOG_CATEGORIES = [
     "logEvents",
@@ -48,30 +47,21 @@ LOG_CATEGORIES = [
 # ---------------------------------------------------------------- logging
 
 
-from fmi_checks import assert_error_logged, assert_refused, first_difference, step_range  # noqa: E402,F401
+from fmi_checks import (  # noqa: E402
+    H,  # the communication step [s]
+    assert_error_logged,
+    assert_refused,
+    first_difference,
+    step_range,
+    slave_factory,
+    twin_run,
+)
 
 
 @pytest.fixture
 def factory(servo_md, servo_unzipped, log):
     """make(name) -> an instantiated FMU2Slave logging into `log`; freed at teardown."""
-    made = []
-
-    def make(name="inst"):
-        s = new_slave(servo_md, servo_unzipped, name=name, logger=log.callbacks)
-        made.append(s)
-        return s
-
-    def release(s):
-        made.remove(s)
-        s.freeInstance()
-
-    make.release = release
-    yield make
-    for s in reversed(made):
-        try:
-            s.freeInstance()
-        except Exception:
-            pass
+    yield from slave_factory(lambda n: new_slave(servo_md, servo_unzipped, name=n, logger=log.callbacks))
 
 
 # ---------------------------------------------------------------- helpers
@@ -432,31 +422,8 @@ BAD_REALS = [
 ]
 
 
-def _twin_run(factory, vr, outputs, phase, bad_call, inst="victim"):
-    """Run a victim (which gets `bad_call` in `phase`) and a control side by side.
-
-    Returns (victim, control, outputs of both after the next steps)."""
-    victim, control = factory(inst), factory("control")
-    for s in (victim, control):
-        s.setupExperiment(startTime=0.0)
-    if phase == "instantiated":
-        bad_call(victim)
-    for s in (victim, control):
-        s.enterInitializationMode()
-    if phase == "initmode":
-        bad_call(victim)
-    for s in (victim, control):
-        s.exitInitializationMode()
-        s.setReal([vr["i_diff"]], [PREV["i_diff"]])
-        step_range(s, vr, outputs, 0, 20)
-    if phase == "step":
-        bad_call(victim)
-    # a later valid set and step work, and both instances still agree exactly
-    res = []
-    for s in (victim, control):
-        s.setReal([vr["i_diff"]], [7 * MA])
-        res.append(step_range(s, vr, outputs, 20, 60))
-    return victim, control, res
+def _twin_run(factory, vr, outputs, phase, bad_call):
+    return twin_run(factory, vr, outputs, phase, bad_call, ("i_diff", PREV["i_diff"]), ("i_diff", 7 * MA), 60)
 
 
 @pytest.mark.parametrize("phase,name,value", [c[1:] for c in BAD_REALS], ids=[c[0] for c in BAD_REALS])

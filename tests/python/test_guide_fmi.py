@@ -20,10 +20,17 @@ from fmpy import extract
 from fmpy.fmi2 import fmi2LastSuccessfulTime
 
 from conftest import KGF_CM2, fmu_file
-from fmi_checks import assert_error_logged, assert_refused, first_difference, step_range  # noqa: F401
+from fmi_checks import (  # noqa: E402
+    H,  # the communication step [s]
+    assert_error_logged,
+    assert_refused,
+    first_difference,
+    step_range,
+    slave_factory,
+    twin_run,
+)
 from guide_sim import KGF, UM
 
-from fmi_checks import H  # noqa: E402  (communication step [s])
 
 
 @pytest.fixture(scope="module")
@@ -34,24 +41,7 @@ def gfmu(guide_fmu):
 @pytest.fixture
 def factory(gfmu, log):
     """make(name) -> an instantiated FMU2Slave logging into `log`; freed at teardown."""
-    made = []
-
-    def make(name="inst"):
-        s = gfmu.slave(name=name, logger=log.callbacks)
-        made.append(s)
-        return s
-
-    def release(s):
-        made.remove(s)
-        s.freeInstance()
-
-    make.release = release
-    yield make
-    for s in reversed(made):
-        try:
-            s.freeInstance()
-        except Exception:
-            pass
+    yield from slave_factory(lambda n: gfmu.slave(name=n, logger=log.callbacks))
 
 
 def initialise(s, vr, params=None, bools=None, start=0.0):
@@ -260,28 +250,8 @@ BAD_REALS = [
 ]
 
 
-def _twin_run(factory, vr, outs, phase, bad_call):
-    """A victim (which gets `bad_call` in `phase`) and a control, stepped side by side."""
-    victim, control = factory("victim"), factory("control")
-    for s in (victim, control):
-        s.setupExperiment(startTime=0.0)
-    if phase == "instantiated":
-        bad_call(victim)
-    for s in (victim, control):
-        s.enterInitializationMode()
-    if phase == "initmode":
-        bad_call(victim)
-    for s in (victim, control):
-        s.exitInitializationMode()
-        s.setReal([vr["F_ext"]], [PREV["F_ext"]])
-        step_range(s, vr, outs, 0, 20)
-    if phase == "step":
-        bad_call(victim)
-    res = []
-    for s in (victim, control):
-        s.setReal([vr["z_ref"]], [1 * UM])
-        res.append(step_range(s, vr, outs, 20, 80))
-    return victim, control, res
+def _twin_run(factory, vr, outputs, phase, bad_call):
+    return twin_run(factory, vr, outputs, phase, bad_call, ("F_ext", PREV["F_ext"]), ("z_ref", 1 * UM), 80)
 
 
 @pytest.mark.parametrize("phase,name,value", [c[1:] for c in BAD_REALS], ids=[c[0] for c in BAD_REALS])
