@@ -100,10 +100,8 @@ class Master:
         h = sysd.step_size if h is None else h
         overrides = {}
         for key, value in (parameters or {}).items():
-            comp, _, var = key.partition(".")
-            if comp not in self.slaves or var not in self.vr[comp]:
-                raise ssp_system.CouplingError(f"parameter override {key}: no such component variable")
-            overrides.setdefault(comp, {})[var] = value
+            comp, var = sysd.target(key)
+            overrides.setdefault(comp, {})[var.name] = value
         for name, s in self.slaves.items():
             if self._used:
                 s.reset()
@@ -117,9 +115,7 @@ class Master:
                 self._propagate(name)
         for s in self.slaves.values():
             s.exitInitializationMode()
-        n = int(round((stop - t0) / h))
-        if abs(n * h - (stop - t0)) > 1e-9 * max(1.0, stop):
-            raise ValueError(f"stop - start = {stop - t0} s is not a multiple of the step {h} s")
+        n = ssp_system.step_count(t0, stop, h)
         order = list(self.slaves)
         probes = [(key, self.slaves[c], self.vr[c][v]) for key, c, v in outputs]
         out = np.empty((n + 1, len(probes)))

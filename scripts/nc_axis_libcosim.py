@@ -48,16 +48,11 @@ def run(h=1e-3, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS):
         name = info.name.decode()
         index[name] = (info.index, {v.name.decode(): v.reference for v in ex.slave_variables(info.index)})
     for key, value in (parameters or {}).items():
-        comp, _, var = key.partition(".")
-        if comp not in index or var not in index[comp][1]:
-            raise ssp_system.CouplingError(f"parameter override {key}: no such component variable")
-        kind = system.components[comp].variable(var).type
-        slave, vr = index[comp][0], index[comp][1][var]
+        comp, var = system.target(key)
+        slave, vr = index[comp][0], index[comp][1][var.name]
         {"Real": ex.real_initial_value, "Integer": ex.integer_initial_value,
-         "Boolean": ex.boolean_initial_value, "String": ex.string_initial_value}[kind](slave, vr, value)
-    n = int(round(stop / h))
-    if abs(n * h - stop) > 1e-9 * max(1.0, stop):
-        raise ValueError(f"stop = {stop} s is not a multiple of the step {h} s")
+         "Boolean": ex.boolean_initial_value, "String": ex.string_initial_value}[var.type](slave, vr, value)
+    n = ssp_system.step_count(0.0, stop, h)
     obs = CosimObserver.create_time_series(buffer_size=n + 10)
     ex.add_observer(obs)
     probes = [(key, *index[c][:1], index[c][1][v]) for key, c, v in outputs]

@@ -83,9 +83,7 @@ def simulate(master, point, stop, h):
     """One point on `master` (reset and reused)."""
     values = expand(point)
     r = master.run(stop, h, values, OUTPUTS)
-    axis = master.system.components["axis"]
-    start = {**{v.name: v.start for v in axis.md.modelVariables}, **axis.parameters}
-    get = lambda name: float(values.get(f"axis.{name}", start[name]))  # noqa: E731
+    get = lambda name: float(values.get(f"axis.{name}", master.system.nominal(f"axis.{name}")))  # noqa: E731
     return metrics(r, get("x_target"), get("feed_rate"),
                    get("t_cut_step") if get("F_cut_step") != 0 else np.inf)
 
@@ -133,16 +131,7 @@ def grid(params):
 
 def nominal(system, name):
     """The SSP's value of a (pseudo-)parameter: its binding, else the FMU's start."""
-    comp, _, var = ("valve", "", "p_S") if name == "supply" else name.partition(".")
-    if comp not in system.components:
-        raise ssp_system.CouplingError(f"{name}: no component '{comp}' in {system.path.name}")
-    c = system.components[comp]
-    if var not in c.parameters:
-        try:
-            c.variable(var)
-        except KeyError:
-            raise ssp_system.CouplingError(f"{name}: {c.source} has no variable '{var}'") from None
-    return float(c.parameters.get(var, c.variable(var).start))
+    return float(system.nominal("valve.p_S" if name == "supply" else name))
 
 
 def tolerance_points(system, tolerances, n, seed=0):

@@ -85,6 +85,31 @@ class System:
     stop_time: float
     step_size: float | None
 
+    def target(self, key):
+        """"component.variable" -> (component name, variable), checked."""
+        comp, _, var = key.partition(".")
+        if comp not in self.components:
+            raise CouplingError(f"{key}: no component '{comp}' in {self.path.name}")
+        c = self.components[comp]
+        try:
+            return comp, c.variable(var)
+        except KeyError:
+            raise CouplingError(f"{key}: {c.source} has no variable '{var}'") from None
+
+    def nominal(self, key):
+        """The value "component.variable" starts with: its parameter binding,
+        else the FMU's start value."""
+        comp, var = self.target(key)
+        return self.components[comp].parameters.get(var.name, var.start)
+
+
+def step_count(t0, stop, h):
+    """Steps of `h` from `t0` to `stop`; an error unless they land on it."""
+    n = int(round((stop - t0) / h))
+    if abs(n * h - (stop - t0)) > 1e-9 * max(1.0, abs(stop)):
+        raise ValueError(f"stop - start = {stop - t0} s is not a multiple of the step {h} s")
+    return n
+
 
 def _unit_signature(unit):
     """(exponents..., factor, offset) of an SSD <ssc:Unit> or an fmpy Unit."""
