@@ -215,6 +215,11 @@ macro_rules! variable_table {
         #[repr(u32)]
         #[allow(non_camel_case_types)]
         pub enum $enum { $($id),* }
+        impl From<$enum> for u32 {
+            fn from(v: $enum) -> u32 {
+                v as u32
+            }
+        }
         /// The model's variable table (row index = value reference).
         pub const $table: &[$crate::variables::Var] = &[
             $( $crate::variables::Var {

@@ -5,6 +5,8 @@
 //! source Q_A = −Q_B = K_q·A·i_cmd (the i_cmd of the previous communication
 //! point), so K_v is exactly the loop gain.
 
+mod common;
+use common::{get, set};
 use hydroservo::model::Event;
 use hydroservo::models::feed_axis::{FeedAxis, FA};
 use hydroservo::simulation::Simulation;
@@ -14,20 +16,7 @@ use std::f64::consts::PI;
 type Sim = Simulation<FeedAxis>;
 
 fn started(setup: impl FnOnce(&mut Sim)) -> Sim {
-    let mut s = Sim::new();
-    setup(&mut s);
-    s.setup_experiment(None, 0.0, None).unwrap();
-    s.enter_initialization_mode().unwrap();
-    s.exit_initialization_mode().unwrap();
-    s
-}
-
-fn set(s: &mut Sim, v: FA, x: f64) {
-    s.set_real(&[v as u32], &[x]).unwrap();
-}
-
-fn get(s: &mut Sim, v: FA) -> f64 {
-    s.get_real(&[v as u32]).unwrap()[0]
+    common::started(setup)
 }
 
 /// One communication step of `h` with the flows held.

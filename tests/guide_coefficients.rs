@@ -2,6 +2,7 @@
 //! formulas and choices (≤ 2 %), and the model's numerical linearisation
 //! against the self-consistent coefficients at its own operating point (≤ 1 %).
 
+mod common;
 use hydroservo::models::hydrostatic_guide::coefficients::{coefficients, OperatingPoint};
 use hydroservo::models::hydrostatic_guide::params::GuideParams;
 use hydroservo::models::hydrostatic_guide::{GuideOde, HydrostaticGuide, Inputs, G, N, VARIABLES};
@@ -152,19 +153,13 @@ fn built_in_waviness_equals_the_host_supplied_surface() {
     use hydroservo::simulation::Simulation;
     type Sim = Simulation<HydrostaticGuide>;
     let (a, lambda, v) = (5e-6, 0.02, 0.05);
-    let start = |builtin: bool| {
-        let mut s = Sim::new();
-        if builtin {
-            s.set_real(
-                &[G::waviness_amplitude as u32, G::waviness_wavelength as u32],
-                &[a, lambda],
-            )
-            .unwrap();
-        }
-        s.setup_experiment(None, 0.0, None).unwrap();
-        s.enter_initialization_mode().unwrap();
-        s.exit_initialization_mode().unwrap();
-        s
+    let start = |builtin: bool| -> Sim {
+        common::started(|s| {
+            if builtin {
+                common::set(s, G::waviness_amplitude, a);
+                common::set(s, G::waviness_wavelength, lambda);
+            }
+        })
     };
     let (mut b, mut w) = (start(true), start(false));
     let h = 1e-3;

@@ -2,6 +2,8 @@
 //! equations, the nonlinear static follow-up, the orifice law of the main
 //! stage, limits, and the integrator's accuracy.
 
+mod common;
+use common::{get, set};
 use hydroservo::models::servo_valve::params::ValveParams;
 use hydroservo::models::servo_valve::torque_motor::{coil_flux, magnet_flux_split, pole_forces};
 use hydroservo::models::servo_valve::{ServoValve, V, VARIABLES};
@@ -16,20 +18,7 @@ fn params() -> ValveParams {
 type Sim = Simulation<ServoValve>;
 
 fn started(setup: impl FnOnce(&mut Sim)) -> Sim {
-    let mut s = Sim::new();
-    setup(&mut s);
-    s.setup_experiment(None, 0.0, None).unwrap();
-    s.enter_initialization_mode().unwrap();
-    s.exit_initialization_mode().unwrap();
-    s
-}
-
-fn set(s: &mut Sim, v: V, x: f64) {
-    s.set_real(&[v as u32], &[x]).unwrap();
-}
-
-fn get(s: &mut Sim, v: V) -> f64 {
-    s.get_real(&[v as u32]).unwrap()[0]
+    common::started(setup)
 }
 
 /// Step from the current time for `dur` seconds at `h`, returning samples of `v`.
