@@ -50,7 +50,7 @@ def rust_demo():
 
 def main():
     rows = {
-        "Rust demo (fmi crate, Gauss-Seidel, recording)": rust_demo(),
+        "Rust demo (dlopen host, Gauss-Seidel, recording)": rust_demo(),
         "fmpy master, Gauss-Seidel": best(lambda: nc_axis_fmpy.run(1e-3, STOP)),
         "fmpy master, Jacobi": best(lambda: nc_axis_fmpy.run(1e-3, STOP, jacobi=True)),
         "libcosim (libcosimpy 0.0.6, Jacobi)": best(lambda: nc_axis_libcosim.run(1e-3, STOP)),
@@ -60,7 +60,7 @@ def main():
     nc_axis_sweep.run_sweep(points, stop=STOP, show_progress=False)
     sweep = time.perf_counter() - t
     rows["dask sweep, 8 points on 2 workers (per point, incl. cluster start)"] = sweep / len(points)
-    ref = rows["Rust demo (fmi crate, Gauss-Seidel, recording)"]
+    ref = rows["Rust demo (dlopen host, Gauss-Seidel, recording)"]
     print(f"coupled NC axis, {STOP:g} s simulated at 1 ms")
     for name, wall in rows.items():
         print(f"  {name:70s} {wall / STOP * 1e3:7.1f} ms per simulated second"

@@ -1,24 +1,85 @@
 #!/usr/bin/env bash
-# Runs every test: Rust (unit, integration, doc), packaging, and the Python
-# tests through fmpy. Creates .venv from requirements.txt on first use.
-# Everything is built once, in the release profile.
+# The test command: sets itself up, then runs every test.
+#
+#   1. system packages the tests use (Debian): installed with apt-get when
+#      run as root; otherwise it stops at once and prints the command to run
+#   2. .venv from requirements.txt (pinned), on first use
+#   3. dependency checks (no libclang anywhere in the main job; every command
+#      resolves the shared crates alike), cargo fmt --check
+#   4. cargo test --release --workspace, then the packaging and the check that
+#      the main job's builds reuse it (no dependency compiled a second time)
+#   5. every pytest (fmpy, libcosim, dask, Rerun, the C host, screenshots)
+#
+# Everything is built once, in the release profile, in $CARGO_TARGET_DIR
+# (default: target/, the same as the README's main command).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export CARGO_TERM_COLOR=never
 
+# ------------------------------------------------------------ system packages
+# package -> what needs it
+declare -A why=(
+    [mesa-vulkan-drivers]="software Vulkan for the headless Rerun screenshot test"
+    [python3-venv]="python3 -m venv (the test command makes .venv)"
+    [libc6-dev]="C headers for the C host test (tests/c/host.c)"
+)
 PY=${PYTHON:-python3}
+need=()
+if command -v dpkg >/dev/null 2>&1; then
+    for p in mesa-vulkan-drivers libc6-dev; do
+        dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
+    done
+    "$PY" -c 'import ensurepip' >/dev/null 2>&1 || need+=(python3-venv)
+fi
+if [ ${#need[@]} -gt 0 ]; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+        echo "test.sh: installing ${need[*]}"
+        apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
+    else
+        echo "test.sh: the tests need these Debian packages:" >&2
+        for p in "${need[@]}"; do echo "  $p: ${why[$p]}" >&2; done
+        echo "install them, then run ./scripts/test.sh again:" >&2
+        echo "  sudo apt-get install -y ${need[*]}" >&2
+        exit 2
+    fi
+fi
+for tool in cargo gcc "$PY"; do
+    if ! command -v "$tool" >/dev/null 2>&1; then
+        echo "test.sh: '$tool' not found: a fresh machine needs Rust stable (rustup), gcc and Python 3" >&2
+        exit 2
+    fi
+done
+cargo fmt --version >/dev/null 2>&1 || rustup component add rustfmt
+
+# ------------------------------------------------------------ Python
 if [ ! -x .venv/bin/python ]; then
     "$PY" -m venv .venv
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.txt
-
 .venv/bin/rerun analytics disable >/dev/null 2>&1 || true
 
+# ------------------------------------------------------------ checks
+"$PY" scripts/check_deps.py
 cargo fmt --all -- --check
 # (clippy: `cargo clippy --release --workspace --all-targets -- -D warnings`
 #  before committing; not here, its check build of rerun would double CI's cold build)
+
+# ------------------------------------------------------------ Rust
 cargo test --release --workspace
-# build everything once with the workspace's unified features, then run the
-# packager binary itself (a `cargo run -p fmu` would resolve features anew)
-cargo build --release --workspace
-"${CARGO_TARGET_DIR:-target}/release/fmu" --no-demo
+# The main job's builds must reuse what the tests built: no dependency may
+# compile again (it would if a command resolved its features differently).
+target="${CARGO_TARGET_DIR:-target}"
+for pkg in fmu viewer; do
+    log=$(cargo build --release -p "$pkg" 2>&1) || { echo "$log"; exit 1; }
+    again=$(echo "$log" | grep -E '^\s*Compiling ' | grep -vE 'Compiling (hydroservo|fmu|viewer) ' || true)
+    if [ -n "$again" ]; then
+        echo "test.sh: cargo build --release -p $pkg recompiled dependencies the tests had built:" >&2
+        echo "$again" >&2
+        exit 1
+    fi
+done
+"$target/release/fmu" --no-demo
+
+# ------------------------------------------------------------ Python tests
 .venv/bin/python -m pytest tests/python -q

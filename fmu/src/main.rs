@@ -8,6 +8,7 @@
 //! `cargo run --release -p fmu -- --bench-logging` — recording on/off cost.
 
 mod bench;
+mod cargo_env;
 mod demo;
 mod docs;
 mod package;

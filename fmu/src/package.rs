@@ -15,20 +15,23 @@ fn profile_dir() -> Result<PathBuf, String> {
         .ok_or_else(|| "packager binary has no parent directory".into())
 }
 
-/// Build `libhydroservo.so` in the same profile and target directory as the packager.
+/// Build `libhydroservo.so` in the same profile and target directory as the
+/// packager: only the model crate (`-p hydroservo`), which the packager
+/// already depends on with the same features, so nothing is rebuilt twice.
 fn build_cdylib() -> Result<PathBuf, String> {
     let dir = profile_dir()?;
     let release = dir.file_name().is_some_and(|n| n == "release");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
     cmd.current_dir(workspace_root())
-        .args(["build", "--workspace"]);
+        .args(["build", "-p", "hydroservo"]);
     if release {
         cmd.arg("--release");
     }
     if let Some(target) = dir.parent() {
         cmd.env("CARGO_TARGET_DIR", target);
     }
+    crate::cargo_env::as_plain_cargo(&mut cmd);
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
         return Err("cargo build of the cdylib failed".into());

@@ -9,6 +9,7 @@
 mod exports;
 mod instance;
 pub mod local;
+mod signatures;
 pub mod types;
 
 pub use exports::*;

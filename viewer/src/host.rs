@@ -1,19 +1,23 @@
-//! Loading the built FMUs through the FMI ABI with the `fmi` importer crate
-//! (rust-fmi) — the viewer never links the model crate.
+//! Loading FMUs through the FMI ABI with the viewer's own host
+//! ([`crate::fmi2`]): the archive is unpacked, its `modelDescription.xml`
+//! read and its binary opened with `dlopen` — the viewer never links the
+//! model crate.
 
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation as _, Common, InstanceCS};
-use fmi::traits::{FmiImport as _, FmiInstance};
-use std::collections::HashMap;
-use std::ffi::CString;
+use crate::fmi2::{Component, Library};
+use crate::model_description::ModelDescription;
+use std::io::Read;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
-/// One imported FMU (keeps its extracted directory alive).
+/// One imported FMU: its unpacked directory (removed on drop), description
+/// and loaded library.
 pub struct Fmu {
-    import: Fmi2Import,
-    /// Value reference and causality (as the XML writes it: "input",
-    /// "output", …) of each variable.
-    vars: HashMap<String, (u32, String)>,
+    // declared first: dropped (dlclose) before the directory goes
+    lib: Library,
+    pub md: ModelDescription,
+    dir: PathBuf,
+    /// `file://` URI of the unpacked `resources/` folder.
+    resource_uri: String,
     pub model: String,
 }
 
@@ -66,9 +70,11 @@ pub fn ensure_fmus() -> Result<(), String> {
         dir.display()
     );
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let status = std::process::Command::new(cargo)
-        .args(["run", "--release", "-p", "fmu", "--", "--no-demo"])
-        .current_dir(&root)
+    let mut cmd = std::process::Command::new(cargo);
+    cmd.args(["run", "--release", "-p", "fmu", "--", "--no-demo"])
+        .current_dir(&root);
+    crate::cargo_env::as_plain_cargo(&mut cmd);
+    let status = cmd
         .status()
         .map_err(|e| format!("cannot run cargo to package the FMUs: {e}"))?;
     if !status.success() {
@@ -80,8 +86,62 @@ pub fn ensure_fmus() -> Result<(), String> {
     Ok(())
 }
 
-fn e(x: impl std::fmt::Debug) -> String {
-    format!("{x:?}")
+/// A fresh directory for one unpacked FMU.
+fn unpack_dir(model: &str) -> PathBuf {
+    static N: AtomicU64 = AtomicU64::new(0);
+    std::env::temp_dir().join(format!(
+        "hydroservo-fmu-{}-{}-{model}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::Relaxed)
+    ))
+}
+
+/// Unpack the zip archive `path` into `dir` (entries that would leave `dir`
+/// are refused).
+fn unpack(path: &Path, dir: &Path) -> Result<(), String> {
+    let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut zip = zip::ZipArchive::new(file)
+        .map_err(|e| format!("{}: not a zip archive ({e})", path.display()))?;
+    for i in 0..zip.len() {
+        let mut entry = zip
+            .by_index(i)
+            .map_err(|e| format!("{}: entry {i}: {e}", path.display()))?;
+        let Some(rel) = entry.enclosed_name() else {
+            return Err(format!(
+                "{}: entry {:?} points outside the archive",
+                path.display(),
+                entry.name()
+            ));
+        };
+        let out = dir.join(rel);
+        if entry.is_dir() {
+            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            continue;
+        }
+        if let Some(parent) = out.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
+        }
+        let mut data = Vec::with_capacity(entry.size() as usize);
+        entry
+            .read_to_end(&mut data)
+            .map_err(|e| format!("{}: {}: {e}", path.display(), entry.name()))?;
+        std::fs::write(&out, data).map_err(|e| format!("{}: {e}", out.display()))?;
+    }
+    Ok(())
+}
+
+/// `file://` URI of an absolute path, percent-encoding what a URI path may
+/// not hold (RFC 3986).
+fn file_uri(path: &Path) -> String {
+    let mut s = String::from("file://");
+    for b in path.to_string_lossy().bytes() {
+        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
+            s.push(b as char);
+        } else {
+            s.push_str(&format!("%{b:02X}"));
+        }
+    }
+    s
 }
 
 impl Fmu {
@@ -97,28 +157,61 @@ impl Fmu {
                 path.display()
             ));
         }
-        let import: Fmi2Import = fmi::import::from_path(path).map_err(e)?;
-        let vars = import
-            .model_description()
-            .get_model_variables()
-            .map(|v| (v.name.clone(), (v.value_reference, v.causality.to_string())))
-            .collect();
+        let dir = unpack_dir(model);
+        let loaded = Self::open_unpacked(path, &dir, model);
+        if loaded.is_err() {
+            let _ = std::fs::remove_dir_all(&dir);
+        }
+        loaded
+    }
+
+    fn open_unpacked(path: &Path, dir: &Path, model: &str) -> Result<Fmu, String> {
+        unpack(path, dir)?;
+        let md_path = dir.join("modelDescription.xml");
+        let text = std::fs::read_to_string(&md_path)
+            .map_err(|e| format!("{}: no readable modelDescription.xml ({e})", path.display()))?;
+        let md =
+            ModelDescription::parse(&text, &format!("{}/modelDescription.xml", path.display()))?;
+        let so = dir
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{}.so", md.model_identifier));
+        if !so.exists() {
+            return Err(format!(
+                "{}: no binaries/linux64/{}.so: this FMU has no binary for this platform",
+                path.display(),
+                md.model_identifier
+            ));
+        }
+        let lib = Library::open(&so)?;
+        let version = lib.version();
+        if version != "2.0" {
+            return Err(format!(
+                "{}: fmi2GetVersion() says {version:?}, not \"2.0\"",
+                so.display()
+            ));
+        }
+        let resources = dir.join("resources");
+        std::fs::create_dir_all(&resources).map_err(|e| format!("{}: {e}", resources.display()))?;
+        let abs = std::fs::canonicalize(&resources).unwrap_or(resources);
         Ok(Fmu {
-            import,
-            vars,
+            lib,
+            md,
+            dir: dir.to_path_buf(),
+            resource_uri: file_uri(&abs),
             model: model.to_string(),
         })
     }
 
     /// The causality of `name` ("input", "output", "parameter", …).
     pub fn causality(&self, name: &str) -> Option<&str> {
-        self.vars.get(name).map(|(_, c)| c.as_str())
+        self.md.variable(name).map(|v| v.causality.as_str())
     }
 
     pub fn vr(&self, name: &str) -> Result<u32, String> {
-        self.vars
-            .get(name)
-            .map(|(vr, _)| *vr)
+        self.md
+            .variable(name)
+            .map(|v| v.vr)
             .ok_or_else(|| format!("{}: no variable {name}", self.model))
     }
 
@@ -144,24 +237,25 @@ impl Fmu {
         start: f64,
         stop: f64,
     ) -> Result<Instance<'_>, String> {
-        let mut inst = self.import.instantiate_cs(name, false, false).map_err(e)?;
-        FmiInstance::enter_initialization_mode(&mut inst, None, start, Some(stop)).map_err(e)?;
+        let label = format!("{} {name}", self.model);
+        let mut inst = Component::instantiate(
+            &self.lib,
+            name,
+            &self.md.guid,
+            &self.resource_uri,
+            false,
+            &label,
+        )?;
+        inst.setup_experiment(None, start, Some(stop))?;
+        inst.enter_initialization_mode()?;
         for (k, v) in params {
             let vr = self.vr(k)?;
             let set = match v {
-                Param::Real(x) => inst.set_real(&[vr], &[*x]).map(|_| ()),
-                Param::Bool(b) => inst.set_boolean(&[vr], &[i32::from(*b)]).map(|_| ()),
-                Param::Str(s) => {
-                    let c = CString::new(s.as_str()).map_err(e)?;
-                    inst.set_string(&[vr], &[c]).map(|_| ())
-                }
+                Param::Real(x) => inst.set_real(&[vr], &[*x]),
+                Param::Bool(b) => inst.set_boolean(&[vr], &[*b]),
+                Param::Str(s) => inst.set_string(&[vr], &[s.as_str()]),
             };
-            set.map_err(|err| {
-                format!(
-                    "{} instance {name}: setting {k} = {v:?} failed ({err:?}; the FMU's log says why)",
-                    self.model
-                )
-            })?;
+            set.map_err(|err| format!("{label}: setting {k} = {v:?} failed: {err}"))?;
         }
         Ok(Instance {
             fmu: self,
@@ -173,10 +267,18 @@ impl Fmu {
     }
 }
 
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        // the library stays mapped until its field drops; unlinking the
+        // files under it is fine
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
+
 /// A running co-simulation instance.
 pub struct Instance<'a> {
     fmu: &'a Fmu,
-    inst: InstanceCS,
+    inst: Component<'a>,
     /// Start of the current run of equal steps and how many were taken, so
     /// that communication points are t0 + k·h (not a sum of k rounded steps).
     t0: f64,
@@ -187,14 +289,14 @@ pub struct Instance<'a> {
 impl Instance<'_> {
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
         let vr = self.fmu.vr(name)?;
-        self.inst.set_real(&[vr], &[value]).map_err(e)?;
+        self.inst.set_real(&[vr], &[value])?;
         Ok(())
     }
 
     pub fn get(&mut self, name: &str) -> Result<f64, String> {
         let vr = self.fmu.vr(name)?;
         let mut v = [0.0];
-        self.inst.get_real(&[vr], &mut v).map_err(e)?;
+        self.inst.get_real(&[vr], &mut v)?;
         Ok(v[0])
     }
 
@@ -205,7 +307,7 @@ impl Instance<'_> {
 
     pub fn step(&mut self, h: f64) -> Result<(), String> {
         let t = self.t();
-        self.inst.do_step(t, h, true).map_err(e)?;
+        self.inst.do_step(t, h, true)?;
         // t0 + k·h while the step stays the same (k·h from the last change)
         if h != self.h {
             self.t0 = t;
@@ -218,13 +320,13 @@ impl Instance<'_> {
 
     /// Leave initialisation mode (after [`Fmu::initializing`]).
     pub fn exit_initialization(&mut self) -> Result<(), String> {
-        FmiInstance::exit_initialization_mode(&mut self.inst).map_err(e)?;
+        self.inst.exit_initialization_mode()?;
         Ok(())
     }
 
     /// Terminate (the FMU flushes and closes its recording) and free.
     pub fn finish(mut self) -> Result<(), String> {
-        FmiInstance::terminate(&mut self.inst).map_err(e)?;
+        self.inst.terminate()?;
         Ok(())
     }
 }

@@ -1,14 +1,18 @@
 //! hydroservo viewer — the visual debugger.
 //!
 //! `cargo run --release -p viewer -- <scenario> [--out DIR] [--no-open]`
-//! drives the built FMUs (target/fmu/*.fmu) through the FMI ABI with the
-//! `fmi` importer crate, writes `<scenario>.rrd` and opens it in the `rerun`
+//! drives the built FMUs (target/fmu/*.fmu) through the FMI ABI with its
+//! own `dlopen` host ([`fmi2`]), writes `<scenario>.rrd` and opens it in the `rerun`
 //! viewer when one is available (and a display is), otherwise prints the
 //! command. `list` shows the scenarios.
 
+#[path = "../../fmu/src/cargo_env.rs"]
+mod cargo_env;
 mod demo;
+mod fmi2;
 mod host;
 mod measure;
+mod model_description;
 mod out;
 mod scenarios;
 mod ssp;

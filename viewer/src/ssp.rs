@@ -8,221 +8,157 @@
 //! driven by exactly one connection; units are defined in `<Units>`;
 //! connectors name FMU variables of the declared causality. (`scripts/
 //! ssp_system.py` also checks units against the FMUs' own and the schema.)
-//! Element names are matched with the prefixes `ssd:`, `ssc:`, `ssv:` and
-//! `osp:` as the SSP standard's examples and our SSD write them.
+//! Elements are matched by namespace, so an SSD written with other prefixes
+//! or a default namespace reads the same. Parameter bindings may be inline
+//! or `.ssv` files of the archive (`source`, with `prefix`).
 
 use crate::host::Param;
-use hard_xml::XmlRead;
-use std::borrow::Cow;
+use roxmltree::Node;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:SystemStructureDescription")]
-struct Ssd<'a> {
-    #[xml(child = "ssd:System")]
-    system: SystemEl<'a>,
-    #[xml(child = "ssd:Units")]
-    units: Option<UnitsEl<'a>>,
-    #[xml(child = "ssd:DefaultExperiment")]
-    experiment: Option<ExperimentEl>,
+/// The SSP 1.0 namespaces. Elements are matched by namespace and local
+/// name, so any prefixes (or a default namespace) read the same.
+const SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+const SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+const SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+const OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+
+/// The child elements of `n` named `{ns}local`.
+fn kids<'a, 'i>(
+    n: Node<'a, 'i>,
+    ns: &'a str,
+    local: &'a str,
+) -> impl Iterator<Item = Node<'a, 'i>> {
+    n.children().filter(move |c| {
+        c.is_element() && c.tag_name().name() == local && c.tag_name().namespace() == Some(ns)
+    })
 }
 
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:Units")]
-struct UnitsEl<'a> {
-    #[xml(child = "ssc:Unit")]
-    list: Vec<UnitDefEl<'a>>,
+fn kid<'a, 'i>(n: Node<'a, 'i>, ns: &'a str, local: &'a str) -> Option<Node<'a, 'i>> {
+    kids(n, ns, local).next()
 }
 
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssc:Unit")]
-struct UnitDefEl<'a> {
-    #[xml(attr = "name")]
-    name: Cow<'a, str>,
+/// Line of `n` in its file, for messages.
+fn line(n: Node) -> u32 {
+    n.document().text_pos_at(n.range().start).row
 }
 
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:System")]
-struct SystemEl<'a> {
-    #[xml(child = "ssd:Elements")]
-    elements: ElementsEl<'a>,
-    #[xml(child = "ssd:Connections")]
-    connections: Option<ConnectionsEl<'a>>,
+fn attr<'a>(n: Node<'a, '_>, name: &str, file: &str) -> Result<&'a str, String> {
+    n.attribute(name).ok_or_else(|| {
+        format!(
+            "{file} line {}: <{}> has no attribute '{name}'",
+            line(n),
+            n.tag_name().name()
+        )
+    })
 }
 
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:Elements")]
-struct ElementsEl<'a> {
-    #[xml(child = "ssd:Component")]
-    components: Vec<ComponentEl<'a>>,
+fn number(n: Node, name: &str, file: &str) -> Result<Option<f64>, String> {
+    n.attribute(name)
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("{file} line {}: {name}=\"{v}\" is not a number", line(n)))
+        })
+        .transpose()
 }
 
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:Component")]
-struct ComponentEl<'a> {
-    #[xml(attr = "name")]
-    name: Cow<'a, str>,
-    #[xml(attr = "source")]
-    source: Cow<'a, str>,
-    #[xml(child = "ssd:Connectors")]
-    connectors: Option<ConnectorsEl<'a>>,
-    #[xml(child = "ssd:ParameterBindings")]
-    bindings: Option<BindingsEl<'a>>,
+/// A parameter of a binding: name, value, unit (of a Real).
+struct ParamValue {
+    name: String,
+    value: Param,
+    unit: Option<String>,
 }
 
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:Connectors")]
-struct ConnectorsEl<'a> {
-    #[xml(child = "ssd:Connector")]
-    list: Vec<ConnectorEl<'a>>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:Connector")]
-struct ConnectorEl<'a> {
-    #[xml(attr = "name")]
-    name: Cow<'a, str>,
-    #[xml(attr = "kind")]
-    kind: Cow<'a, str>,
-    #[xml(child = "ssc:Real")]
-    real: Option<UnitEl<'a>>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssc:Real")]
-struct UnitEl<'a> {
-    #[xml(attr = "unit")]
-    unit: Option<Cow<'a, str>>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:ParameterBindings")]
-struct BindingsEl<'a> {
-    #[xml(child = "ssd:ParameterBinding")]
-    list: Vec<BindingEl<'a>>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:ParameterBinding")]
-struct BindingEl<'a> {
-    #[xml(child = "ssd:ParameterValues")]
-    values: Option<ValuesEl<'a>>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:ParameterValues")]
-struct ValuesEl<'a> {
-    #[xml(child = "ssv:ParameterSet")]
-    sets: Vec<SetEl<'a>>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssv:ParameterSet")]
-struct SetEl<'a> {
-    #[xml(child = "ssv:Parameters")]
-    parameters: Option<ParametersEl<'a>>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssv:Parameters")]
-struct ParametersEl<'a> {
-    #[xml(child = "ssv:Parameter")]
-    list: Vec<ParameterEl<'a>>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssv:Parameter")]
-struct ParameterEl<'a> {
-    #[xml(attr = "name")]
-    name: Cow<'a, str>,
-    #[xml(child = "ssv:Real")]
-    real: Option<RealEl<'a>>,
-    #[xml(child = "ssv:Boolean")]
-    boolean: Option<BooleanEl<'a>>,
-    #[xml(child = "ssv:String")]
-    string: Option<StringEl<'a>>,
-}
-
-/// `<ssv:Boolean value=…/>` and `<ssv:String value=…/>`.
-macro_rules! value_element {
-    ($name:ident, $tag:literal) => {
-        #[derive(XmlRead, Debug)]
-        #[xml(tag = $tag)]
-        struct $name<'a> {
-            #[xml(attr = "value")]
-            value: Cow<'a, str>,
+/// The `<ssv:Parameter>`s of one `<ssv:ParameterSet>`, names prefixed.
+fn parameter_set(
+    set: Node,
+    prefix: &str,
+    comp: &str,
+    file: &str,
+) -> Result<Vec<ParamValue>, String> {
+    let mut out = Vec::new();
+    for ps in kids(set, SSV, "Parameters") {
+        for p in kids(ps, SSV, "Parameter") {
+            let name = format!("{prefix}{}", attr(p, "name", file)?);
+            let bad = || {
+                format!(
+                    "{file} line {}: parameter {comp}.{name}: no Real, Integer, Boolean or String value it can read",
+                    line(p)
+                )
+            };
+            let value_of = |el: Node| -> Result<String, String> {
+                el.attribute("value")
+                    .map(|v| v.trim().to_string())
+                    .ok_or_else(bad)
+            };
+            let (value, unit) = if let Some(v) = kid(p, SSV, "Real") {
+                let x = value_of(v)?.parse::<f64>().map_err(|_| bad())?;
+                (Param::Real(x), v.attribute("unit").map(str::to_string))
+            } else if let Some(v) = kid(p, SSV, "Integer") {
+                let x = value_of(v)?.parse::<i64>().map_err(|_| bad())?;
+                (Param::Real(x as f64), None)
+            } else if let Some(v) = kid(p, SSV, "Boolean") {
+                (
+                    Param::Bool(matches!(value_of(v)?.as_str(), "true" | "1")),
+                    None,
+                )
+            } else if let Some(v) = kid(p, SSV, "String") {
+                (Param::Str(value_of(v)?), None)
+            } else {
+                return Err(bad());
+            };
+            out.push(ParamValue { name, value, unit });
         }
-    };
-}
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssv:Real")]
-struct RealEl<'a> {
-    #[xml(attr = "value")]
-    value: Cow<'a, str>,
-    #[xml(attr = "unit")]
-    unit: Option<Cow<'a, str>>,
-}
-value_element!(BooleanEl, "ssv:Boolean");
-value_element!(StringEl, "ssv:String");
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:Connections")]
-struct ConnectionsEl<'a> {
-    #[xml(child = "ssd:Connection")]
-    list: Vec<ConnectionEl<'a>>,
+    }
+    Ok(out)
 }
 
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:Connection")]
-struct ConnectionEl<'a> {
-    #[xml(attr = "startElement")]
-    start_element: Option<Cow<'a, str>>,
-    #[xml(attr = "startConnector")]
-    start_connector: Cow<'a, str>,
-    #[xml(attr = "endElement")]
-    end_element: Option<Cow<'a, str>>,
-    #[xml(attr = "endConnector")]
-    end_connector: Cow<'a, str>,
+/// An entry of the archive as text.
+fn archive_text(
+    zip: &mut zip::ZipArchive<std::fs::File>,
+    ssp: &Path,
+    name: &str,
+) -> Result<String, String> {
+    let mut text = String::new();
+    zip.by_name(name)
+        .map_err(|e| format!("{}: {name}: {e}", ssp.display()))?
+        .read_to_string(&mut text)
+        .map_err(|e| format!("{}: {name}: {e}", ssp.display()))?;
+    Ok(text)
 }
 
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:DefaultExperiment")]
-struct ExperimentEl {
-    #[xml(attr = "startTime")]
-    start: Option<f64>,
-    #[xml(attr = "stopTime")]
-    stop: Option<f64>,
-    #[xml(child = "ssd:Annotations")]
-    annotations: Option<AnnotationsEl>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssd:Annotations")]
-struct AnnotationsEl {
-    #[xml(child = "ssc:Annotation")]
-    list: Vec<AnnotationEl>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "ssc:Annotation")]
-struct AnnotationEl {
-    #[xml(child = "osp:Algorithm")]
-    algorithm: Option<AlgorithmEl>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "osp:Algorithm")]
-struct AlgorithmEl {
-    #[xml(child = "osp:FixedStepAlgorithm")]
-    fixed: Option<FixedStepEl>,
-}
-
-#[derive(XmlRead, Debug)]
-#[xml(tag = "osp:FixedStepAlgorithm")]
-struct FixedStepEl {
-    #[xml(attr = "baseStepSize")]
-    step: f64,
+/// Every parameter bound to component `c`: inline `<ssd:ParameterValues>`
+/// or an `.ssv` file of the archive named by `source`.
+fn bindings(
+    c: Node,
+    comp: &str,
+    file: &str,
+    zip: &mut zip::ZipArchive<std::fs::File>,
+    ssp: &Path,
+) -> Result<Vec<ParamValue>, String> {
+    let mut out = Vec::new();
+    for pb in kids(c, SSD, "ParameterBindings").flat_map(|b| kids(b, SSD, "ParameterBinding")) {
+        let prefix = pb.attribute("prefix").unwrap_or("");
+        if let Some(src) = pb.attribute("source") {
+            let name = src.trim_start_matches("./");
+            let text = archive_text(zip, ssp, name)?;
+            let doc = roxmltree::Document::parse(&text).map_err(|e| format!("{name}: {e}"))?;
+            let root = doc.root_element();
+            if root.tag_name().name() != "ParameterSet" || root.tag_name().namespace() != Some(SSV)
+            {
+                return Err(format!(
+                    "{name}: the root element is not an ssv:ParameterSet"
+                ));
+            }
+            out.extend(parameter_set(root, prefix, comp, name)?);
+        }
+        for set in kids(pb, SSD, "ParameterValues").flat_map(|v| kids(v, SSV, "ParameterSet")) {
+            out.extend(parameter_set(set, prefix, comp, file)?);
+        }
+    }
+    Ok(out)
 }
 
 /// One FMU of the system.
@@ -289,18 +225,23 @@ impl System {
 /// Read `ssp` (a zip archive) and extract its FMUs into `dir`.
 pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
     let file = std::fs::File::open(ssp).map_err(|e| format!("{}: {e}", ssp.display()))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: {e}", ssp.display()))?;
-    let mut text = String::new();
-    zip.by_name("SystemStructure.ssd")
-        .map_err(|e| format!("{}: SystemStructure.ssd: {e}", ssp.display()))?
-        .read_to_string(&mut text)
-        .map_err(|e| e.to_string())?;
-    let ssd = Ssd::from_str(&text).map_err(|e| format!("SystemStructure.ssd: {e}"))?;
-    let units: Vec<&str> = ssd
-        .units
-        .iter()
-        .flat_map(|u| u.list.iter())
-        .map(|u| u.name.as_ref())
+    let mut zip = zip::ZipArchive::new(file)
+        .map_err(|e| format!("{}: not an SSP archive ({e})", ssp.display()))?;
+    let f = "SystemStructure.ssd";
+    let text = archive_text(&mut zip, ssp, f)?;
+    let doc = roxmltree::Document::parse(&text).map_err(|e| format!("{f}: {e}"))?;
+    let root = doc.root_element();
+    if root.tag_name().name() != "SystemStructureDescription"
+        || root.tag_name().namespace() != Some(SSD)
+    {
+        return Err(format!(
+            "{f}: the root element is not an ssd:SystemStructureDescription of namespace {SSD}"
+        ));
+    }
+    let sys_el = kid(root, SSD, "System").ok_or_else(|| format!("{f}: no <System>"))?;
+    let units: Vec<&str> = kids(root, SSD, "Units")
+        .flat_map(|u| kids(u, SSC, "Unit"))
+        .filter_map(|u| u.attribute("name"))
         .collect();
     let defined = |what: String, unit: Option<&str>| match unit {
         Some(u) if !units.contains(&u) => Err(format!(
@@ -310,43 +251,44 @@ pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
     };
     let mut components = Vec::new();
     let mut connectors = Vec::new();
-    for c in &ssd.system.elements.components {
-        let stem = Path::new(c.source.as_ref())
+    for c in kids(sys_el, SSD, "Elements").flat_map(|e| kids(e, SSD, "Component")) {
+        let name = attr(c, "name", f)?.to_string();
+        let source = attr(c, "source", f)?;
+        let entry_name = source.trim_start_matches("./");
+        let stem = Path::new(entry_name)
             .file_stem()
             .and_then(|s| s.to_str())
-            .ok_or_else(|| format!("component {}: bad source '{}'", c.name, c.source))?;
-        let fmu = dir.join(format!("{}.{stem}.fmu", c.name));
-        let mut entry = zip
-            .by_name(&c.source)
-            .map_err(|e| format!("component {}: {} {e}", c.name, c.source))?;
-        let mut out = std::fs::File::create(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-        std::io::copy(&mut entry, &mut out).map_err(|e| e.to_string())?;
-        let params = bindings(c)?;
-        for p in parameters(c) {
-            let unit = p.real.as_ref().and_then(|r| r.unit.as_deref());
-            defined(format!("parameter {}.{}", c.name, p.name), unit)?;
+            .ok_or_else(|| format!("component {name}: bad source '{source}'"))?
+            .to_string();
+        let fmu = dir.join(format!("{name}.{stem}.fmu"));
+        {
+            let mut entry = zip
+                .by_name(entry_name)
+                .map_err(|e| format!("component {name}: {source}: {e}"))?;
+            let mut out =
+                std::fs::File::create(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+            std::io::copy(&mut entry, &mut out).map_err(|e| format!("{}: {e}", fmu.display()))?;
         }
-        let list: Vec<(String, String, Option<String>)> = c
-            .connectors
-            .iter()
-            .flat_map(|k| k.list.iter())
-            .map(|k| {
-                let unit = k.real.as_ref().and_then(|r| r.unit.as_deref());
-                (
-                    k.name.to_string(),
-                    k.kind.to_string(),
-                    unit.map(String::from),
-                )
-            })
-            .collect();
-        for (name, _, unit) in &list {
-            defined(format!("connector {}.{name}", c.name), unit.as_deref())?;
+        let bound = bindings(c, &name, f, &mut zip, ssp)?;
+        for p in &bound {
+            defined(format!("parameter {name}.{}", p.name), p.unit.as_deref())?;
+        }
+        let mut list: Vec<(String, String, Option<String>)> = Vec::new();
+        for k in kids(c, SSD, "Connectors").flat_map(|k| kids(k, SSD, "Connector")) {
+            let unit = kid(k, SSC, "Real").and_then(|r| r.attribute("unit"));
+            let cname = attr(k, "name", f)?.to_string();
+            defined(format!("connector {name}.{cname}"), unit)?;
+            list.push((
+                cname,
+                attr(k, "kind", f)?.to_string(),
+                unit.map(String::from),
+            ));
         }
         components.push(Component {
-            name: c.name.to_string(),
+            name,
             fmu,
-            model: stem.to_string(),
-            params,
+            model: stem,
+            params: bound.into_iter().map(|p| (p.name, p.value)).collect(),
             connectors: list
                 .iter()
                 .map(|(n, k, _)| (n.clone(), k.clone()))
@@ -361,16 +303,23 @@ pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
         stop: 1.0,
         step: None,
     };
-    if let Some(x) = &ssd.experiment {
-        system.start = x.start.unwrap_or(0.0);
-        system.stop = x.stop.unwrap_or(1.0);
-        system.step = x
-            .annotations
-            .iter()
-            .flat_map(|a| a.list.iter())
-            .filter_map(|a| a.algorithm.as_ref()?.fixed.as_ref())
-            .map(|f| f.step)
+    if let Some(x) = kid(root, SSD, "DefaultExperiment") {
+        system.start = number(x, "startTime", f)?.unwrap_or(0.0);
+        system.stop = number(x, "stopTime", f)?.unwrap_or(1.0);
+        let fixed = kids(x, SSD, "Annotations")
+            .flat_map(|a| kids(a, SSC, "Annotation"))
+            .flat_map(|a| kids(a, OSP, "Algorithm"))
+            .flat_map(|a| kids(a, OSP, "FixedStepAlgorithm"))
             .next();
+        if let Some(fs) = fixed {
+            system.step = number(fs, "baseStepSize", f)?;
+        }
+    }
+    if system.stop.is_nan() || system.stop <= system.start {
+        return Err(format!(
+            "{f}: DefaultExperiment stopTime {} is not after startTime {}",
+            system.stop, system.start
+        ));
     }
     let connector = |ci: usize, name: &str| {
         connectors[ci]
@@ -378,23 +327,17 @@ pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
             .find(|(n, _, _)| n == name)
             .map(|(_, k, u)| (k.as_str(), u.clone()))
     };
-    for k in ssd.system.connections.iter().flat_map(|c| c.list.iter()) {
+    for k in kids(sys_el, SSD, "Connections").flat_map(|c| kids(c, SSD, "Connection")) {
+        let (se, sc) = (k.attribute("startElement"), attr(k, "startConnector", f)?);
+        let (ee, ec) = (k.attribute("endElement"), attr(k, "endConnector", f)?);
         let what = format!(
-            "connection {}.{} -> {}.{}",
-            k.start_element.as_deref().unwrap_or(""),
-            k.start_connector,
-            k.end_element.as_deref().unwrap_or(""),
-            k.end_connector
+            "connection {}.{sc} -> {}.{ec}",
+            se.unwrap_or(""),
+            ee.unwrap_or("")
         );
-        let ends = [
-            (&k.start_element, &k.start_connector, "output"),
-            (&k.end_element, &k.end_connector, "input"),
-        ];
         let mut found = Vec::new();
-        for (el, cn, kind) in ends {
-            let el = el
-                .as_deref()
-                .ok_or_else(|| format!("{what}: names no element"))?;
+        for (el, cn, kind) in [(se, sc, "output"), (ee, ec, "input")] {
+            let el = el.ok_or_else(|| format!("{what}: names no element"))?;
             let ci = system.index(el).map_err(|e| format!("{what}: {e}"))?;
             let (k_kind, unit) = connector(ci, cn)
                 .ok_or_else(|| format!("{what}: '{el}' has no connector '{cn}'"))?;
@@ -431,33 +374,4 @@ pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
         }
     }
     Ok(system)
-}
-
-/// Every `<ssv:Parameter>` bound to component `c`.
-fn parameters<'b, 'a>(c: &'b ComponentEl<'a>) -> impl Iterator<Item = &'b ParameterEl<'a>> + 'b {
-    c.bindings
-        .iter()
-        .flat_map(|b| b.list.iter())
-        .filter_map(|b| b.values.as_ref())
-        .flat_map(|v| v.sets.iter())
-        .filter_map(|s| s.parameters.as_ref())
-        .flat_map(|p| p.list.iter())
-}
-
-fn bindings(c: &ComponentEl) -> Result<Vec<(String, Param)>, String> {
-    let mut out = Vec::new();
-    for p in parameters(c) {
-        let bad = || format!("parameter {}.{}: no value it can read", c.name, p.name);
-        let value = if let Some(v) = &p.real {
-            Param::Real(v.value.trim().parse().map_err(|_| bad())?)
-        } else if let Some(v) = &p.boolean {
-            Param::Bool(matches!(v.value.trim(), "true" | "1"))
-        } else if let Some(v) = &p.string {
-            Param::Str(v.value.to_string())
-        } else {
-            return Err(bad());
-        };
-        out.push((p.name.to_string(), value));
-    }
-    Ok(out)
 }

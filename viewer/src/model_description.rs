@@ -1,0 +1,193 @@
+//! What a host needs of an FMU's `modelDescription.xml` (FMI 2.0): the
+//! identity, the co-simulation capabilities and the model variables.
+
+use std::collections::HashMap;
+
+/// The type element of a `ScalarVariable`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+/// One `ScalarVariable` (all of what a host may show or check; the
+/// scenarios read name, value reference and causality).
+#[allow(dead_code)]
+#[derive(Clone, Debug)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    /// As the XML writes it ("input", "output", "parameter", …; default "local").
+    pub causality: String,
+    /// "constant", "fixed", "tunable", "discrete", "continuous" (the default).
+    pub variability: String,
+    pub ty: VarType,
+    pub start: Option<String>,
+    pub unit: Option<String>,
+    pub description: String,
+}
+
+#[allow(dead_code)]
+#[derive(Clone, Debug)]
+pub struct ModelDescription {
+    pub model_name: String,
+    pub guid: String,
+    /// `CoSimulation/@modelIdentifier`: the name of the binary.
+    pub model_identifier: String,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub variables: Vec<Variable>,
+    by_name: HashMap<String, usize>,
+}
+
+fn attr_bool(n: roxmltree::Node, name: &str) -> bool {
+    matches!(n.attribute(name), Some("true") | Some("1"))
+}
+
+impl ModelDescription {
+    /// Parse `text`; `origin` names the file in error messages.
+    pub fn parse(text: &str, origin: &str) -> Result<Self, String> {
+        let doc = roxmltree::Document::parse(text).map_err(|e| format!("{origin}: {e}"))?;
+        let root = doc.root_element();
+        if root.tag_name().name() != "fmiModelDescription" {
+            return Err(format!(
+                "{origin}: root element is <{}>, not <fmiModelDescription>",
+                root.tag_name().name()
+            ));
+        }
+        let version = root.attribute("fmiVersion").unwrap_or("");
+        if version != "2.0" {
+            return Err(format!(
+                "{origin}: fmiVersion is {version:?}; this host loads FMI 2.0 FMUs"
+            ));
+        }
+        let need = |n: roxmltree::Node, a: &str| {
+            n.attribute(a).map(str::to_string).ok_or_else(|| {
+                format!(
+                    "{origin}: <{}> has no attribute {a} (line {})",
+                    n.tag_name().name(),
+                    doc.text_pos_at(n.range().start).row
+                )
+            })
+        };
+        let cs = root
+            .children()
+            .find(|n| n.has_tag_name("CoSimulation"))
+            .ok_or_else(|| {
+                format!("{origin}: no <CoSimulation> element: not a co-simulation FMU")
+            })?;
+        let mut variables = Vec::new();
+        if let Some(mv) = root.children().find(|n| n.has_tag_name("ModelVariables")) {
+            for sv in mv.children().filter(|n| n.has_tag_name("ScalarVariable")) {
+                let name = need(sv, "name")?;
+                let vr_text = need(sv, "valueReference")?;
+                let vr = vr_text.parse::<u32>().map_err(|_| {
+                    format!("{origin}: variable {name}: valueReference {vr_text:?} is not an unsigned integer")
+                })?;
+                let te = sv
+                    .children()
+                    .find(|n| n.is_element())
+                    .ok_or_else(|| format!("{origin}: variable {name} has no type element"))?;
+                let ty = match te.tag_name().name() {
+                    "Real" => VarType::Real,
+                    "Integer" => VarType::Integer,
+                    "Boolean" => VarType::Boolean,
+                    "String" => VarType::String,
+                    "Enumeration" => VarType::Enumeration,
+                    other => {
+                        return Err(format!(
+                            "{origin}: variable {name} has unknown type <{other}>"
+                        ))
+                    }
+                };
+                variables.push(Variable {
+                    name,
+                    vr,
+                    causality: sv.attribute("causality").unwrap_or("local").to_string(),
+                    variability: sv
+                        .attribute("variability")
+                        .unwrap_or("continuous")
+                        .to_string(),
+                    ty,
+                    start: te.attribute("start").map(str::to_string),
+                    unit: te.attribute("unit").map(str::to_string),
+                    description: sv.attribute("description").unwrap_or("").to_string(),
+                });
+            }
+        }
+        let by_name = variables
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.name.clone(), i))
+            .collect();
+        Ok(ModelDescription {
+            model_name: need(root, "modelName")?,
+            guid: need(root, "guid")?,
+            model_identifier: need(cs, "modelIdentifier")?,
+            can_get_and_set_fmu_state: attr_bool(cs, "canGetAndSetFMUstate"),
+            can_serialize_fmu_state: attr_bool(cs, "canSerializeFMUstate"),
+            variables,
+            by_name,
+        })
+    }
+
+    pub fn variable(&self, name: &str) -> Option<&Variable> {
+        self.by_name.get(name).map(|&i| &self.variables[i])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MD: &str = r#"<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{g}">
+  <CoSimulation modelIdentifier="Mid" canGetAndSetFMUstate="true"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="7" causality="output"><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="on" valueReference="2" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
+    <ScalarVariable name="s" valueReference="3"><String start="a"/></ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn reads_identity_and_variables() {
+        let md = ModelDescription::parse(MD, "t.xml").unwrap();
+        assert_eq!(md.model_identifier, "Mid");
+        assert_eq!(md.guid, "{g}");
+        assert!(md.can_get_and_set_fmu_state && !md.can_serialize_fmu_state);
+        let x = md.variable("x").unwrap();
+        assert_eq!(
+            (x.vr, x.causality.as_str(), x.ty),
+            (7, "output", VarType::Real)
+        );
+        assert_eq!(x.unit.as_deref(), Some("m"));
+        let on = md.variable("on").unwrap();
+        assert_eq!(
+            (on.ty, on.variability.as_str()),
+            (VarType::Boolean, "fixed")
+        );
+        assert_eq!(on.start.as_deref(), Some("true"));
+        // defaults of the standard
+        let s = md.variable("s").unwrap();
+        assert_eq!(
+            (s.causality.as_str(), s.variability.as_str()),
+            ("local", "continuous")
+        );
+        assert!(md.variable("y").is_none());
+    }
+
+    #[test]
+    fn errors_name_the_file_and_the_variable() {
+        let e = ModelDescription::parse(&MD.replace("\"7\"", "\"-1\""), "t.xml").unwrap_err();
+        assert!(e.contains("t.xml") && e.contains("variable x"), "{e}");
+        let e = ModelDescription::parse(&MD.replace("2.0", "3.0"), "t.xml").unwrap_err();
+        assert!(e.contains("FMI 2.0"), "{e}");
+        let e = ModelDescription::parse(&MD.replace("CoSimulation", "ModelExchange"), "t.xml")
+            .unwrap_err();
+        assert!(e.contains("co-simulation"), "{e}");
+    }
+}
