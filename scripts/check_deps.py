@@ -2,7 +2,8 @@
 """Dependency checks of the README's commands, run by scripts/test.sh.
 
 1. Nothing in the main job's dependency tree needs libclang: `cargo tree -i
-   bindgen` (and clang-sys) over the fmu and viewer packages finds nothing.
+   bindgen` (and clang-sys) over the fmu and viewer packages finds nothing;
+   and the viewer does not link the model crate (it is an FMI host).
 2. Every command resolves the shared crates alike: the features of each
    (normal-edge) dependency are the same for `-p fmu`, `-p hydroservo` (the
    packager's cdylib build), `-p viewer` and the workspace with its
@@ -34,6 +35,10 @@ def cargo_tree(*args):
 
 def forbidden_in_main_job():
     problems = []
+    # the viewer is an FMI host: it loads the FMUs' binaries, never links them
+    r = cargo_tree("-e", "normal,build", "-p", "viewer", "-i", "hydroservo")
+    if r.returncode == 0 and r.stdout.strip():
+        problems.append(f"the viewer links the model crate:\n{r.stdout}")
     for crate in FORBIDDEN:
         r = cargo_tree("-e", "normal,build", "-p", "viewer", "-p", "fmu", "-i", crate)
         out = (r.stdout + r.stderr).strip()

@@ -6,8 +6,8 @@
 #   2. .venv from requirements.txt (pinned), on first use
 #   3. dependency checks (no libclang anywhere in the main job; every command
 #      resolves the shared crates alike), cargo fmt --check
-#   4. cargo test --release --workspace, then the packaging and the check that
-#      the main job's builds reuse it (no dependency compiled a second time)
+#   4. the packaging (as the main job runs it), cargo test --release
+#      --workspace, and the check that no dependency compiled a second time
 #   5. every pytest (fmpy, libcosim, dask, Rerun, the C host, screenshots)
 #
 # Everything is built once, in the release profile, in $CARGO_TARGET_DIR
@@ -66,20 +66,34 @@ cargo fmt --all -- --check
 #  before committing; not here, its check build of rerun would double CI's cold build)
 
 # ------------------------------------------------------------ Rust
-cargo test --release --workspace
-# The main job's builds must reuse what the tests built: no dependency may
-# compile again (it would if a command resolved its features differently).
+# The FMUs first (the viewer's host tests and every pytest load them), with
+# the packager exactly as the README's main command runs it; then the tests;
+# then the main job's builds again. Once built, no dependency may compile a
+# second time: it would if a command resolved its features differently, or
+# if the packager's nested cargo saw another environment.
 target="${CARGO_TARGET_DIR:-target}"
-for pkg in fmu viewer; do
-    log=$(cargo build --release -p "$pkg" 2>&1) || { echo "$log"; exit 1; }
-    again=$(echo "$log" | grep -E '^\s*Compiling ' | grep -vE 'Compiling (hydroservo|fmu|viewer) ' || true)
+no_rebuild() {  # $1: what ran, stdin: its output
+    local again
+    again=$(grep -E '^\s*Compiling ' | grep -vE 'Compiling (hydroservo|fmu|viewer) ' || true)
     if [ -n "$again" ]; then
-        echo "test.sh: cargo build --release -p $pkg recompiled dependencies the tests had built:" >&2
+        echo "test.sh: $1 compiled dependencies that were already built:" >&2
         echo "$again" >&2
         exit 1
     fi
-done
-"$target/release/fmu" --no-demo
+}
+package() {  # the packager as the main job runs it; $1: "check" = must reuse everything
+    local log
+    log=$( { cargo build --release -p fmu -p viewer && cargo run --release -p fmu -- --no-demo; } 2>&1) \
+        || { echo "$log"; exit 1; }
+    echo "$log" | grep -v '^\s*\(Compiling\|Finished\|Running\)' || true
+    if [ "${1:-}" = check ]; then
+        echo "$log" | no_rebuild "cargo build -p fmu -p viewer / cargo run -p fmu after the tests"
+    fi
+}
+cargo build --release -p fmu -p viewer
+package check
+cargo test --release --workspace
+package check
 
 # ------------------------------------------------------------ Python tests
 .venv/bin/python -m pytest tests/python -q

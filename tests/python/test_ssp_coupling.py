@@ -111,7 +111,7 @@ RUST = {
     "output driven as an input": "connection valve.Q_A -> axis.Q_A: valve.Q_A is an input, not an output",
     "two drivers": "2 connection(s) drive the input connector guide.x_table",
     "schema violation": "guide.F_ext is an sideways, not an input",
-    "parameter of the wrong type": "FeedAxis instance axis: setting F_cut_step = Bool(true) failed",
+    "parameter of the wrong type": "FeedAxis instance axis: parameter F_cut_step is Real in FeedAxis.fmu; the value given, Bool(true), is not",
 }
 
 

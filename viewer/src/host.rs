@@ -4,7 +4,7 @@
 //! model crate.
 
 use crate::fmi2::{Component, Library};
-use crate::model_description::ModelDescription;
+use crate::model_description::{ModelDescription, VarType};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -183,7 +183,7 @@ impl Fmu {
                 md.model_identifier
             ));
         }
-        let lib = Library::open(&so)?;
+        let lib = Library::open(&so).map_err(|e| format!("{}: {e}", path.display()))?;
         let version = lib.version();
         if version != "2.0" {
             return Err(format!(
@@ -237,23 +237,36 @@ impl Fmu {
         start: f64,
         stop: f64,
     ) -> Result<Instance<'_>, String> {
-        let label = format!("{} {name}", self.model);
         let mut inst = Component::instantiate(
             &self.lib,
             name,
             &self.md.guid,
             &self.resource_uri,
             false,
-            &label,
+            &format!("{} {name}", self.model),
         )?;
         inst.setup_experiment(None, start, Some(stop))?;
         inst.enter_initialization_mode()?;
+        let label = format!("{} instance {name}", self.model);
         for (k, v) in params {
-            let vr = self.vr(k)?;
-            let set = match v {
-                Param::Real(x) => inst.set_real(&[vr], &[*x]),
-                Param::Bool(b) => inst.set_boolean(&[vr], &[*b]),
-                Param::Str(s) => inst.set_string(&[vr], &[s.as_str()]),
+            let var = self
+                .md
+                .variable(k)
+                .ok_or_else(|| format!("{label}: {}.fmu has no variable {k}", self.model))?;
+            let vr = [var.vr];
+            let set = match (v, var.ty) {
+                (Param::Real(x), VarType::Real) => inst.set_real(&vr, &[*x]),
+                (Param::Real(x), VarType::Integer | VarType::Enumeration)
+                    if x.fract() == 0.0 && x.abs() <= i32::MAX as f64 =>
+                {
+                    inst.set_integer(&vr, &[*x as i32])
+                }
+                (Param::Bool(b), VarType::Boolean) => inst.set_boolean(&vr, &[*b]),
+                (Param::Str(s), VarType::String) => inst.set_string(&vr, &[s.as_str()]),
+                (v, ty) => return Err(format!(
+                    "{label}: parameter {k} is {ty:?} in {}.fmu; the value given, {v:?}, is not",
+                    self.model
+                )),
             };
             set.map_err(|err| format!("{label}: setting {k} = {v:?} failed: {err}"))?;
         }
@@ -273,6 +286,15 @@ impl Drop for Fmu {
         // files under it is fine
         let _ = std::fs::remove_dir_all(&self.dir);
     }
+}
+
+/// A saved instance: see [`Instance::save`].
+#[derive(Clone)]
+pub struct Checkpoint {
+    pub state: Vec<u8>,
+    t0: f64,
+    steps: u64,
+    h: f64,
 }
 
 /// A running co-simulation instance.
@@ -318,6 +340,24 @@ impl Instance<'_> {
         Ok(())
     }
 
+    /// A checkpoint: the FMU state (serialised by the FMU) and the
+    /// communication point it belongs to.
+    pub fn save(&mut self) -> Result<Checkpoint, String> {
+        Ok(Checkpoint {
+            state: self.inst.serialized_state()?,
+            t0: self.t0,
+            steps: self.steps,
+            h: self.h,
+        })
+    }
+
+    /// Go back to `cp` (taken from an instance of the same FMU).
+    pub fn restore(&mut self, cp: &Checkpoint) -> Result<(), String> {
+        self.inst.restore_state(&cp.state)?;
+        (self.t0, self.steps, self.h) = (cp.t0, cp.steps, cp.h);
+        Ok(())
+    }
+
     /// Leave initialisation mode (after [`Fmu::initializing`]).
     pub fn exit_initialization(&mut self) -> Result<(), String> {
         self.inst.exit_initialization_mode()?;
@@ -330,3 +370,7 @@ impl Instance<'_> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+#[path = "host_tests.rs"]
+mod tests;

@@ -375,3 +375,7 @@ pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
     }
     Ok(system)
 }
+
+#[cfg(test)]
+#[path = "ssp_tests.rs"]
+mod tests;

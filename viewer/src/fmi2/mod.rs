@@ -16,6 +16,8 @@ pub mod types;
 
 mod component;
 mod library;
+#[cfg(test)]
+mod tests;
 
 pub use component::Component;
 pub use library::Library;
