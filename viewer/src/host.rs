@@ -263,10 +263,12 @@ impl Fmu {
                 }
                 (Param::Bool(b), VarType::Boolean) => inst.set_boolean(&vr, &[*b]),
                 (Param::Str(s), VarType::String) => inst.set_string(&vr, &[s.as_str()]),
-                (v, ty) => return Err(format!(
+                (v, ty) => {
+                    return Err(format!(
                     "{label}: parameter {k} is {ty:?} in {}.fmu; the value given, {v:?}, is not",
                     self.model
-                )),
+                ))
+                }
             };
             set.map_err(|err| format!("{label}: setting {k} = {v:?} failed: {err}"))?;
         }
@@ -288,7 +290,9 @@ impl Drop for Fmu {
     }
 }
 
-/// A saved instance: see [`Instance::save`].
+/// A saved instance: see [`Instance::save`]. (Tested now; the scenarios do
+/// not rewind, the debugger will.)
+#[allow(dead_code)]
 #[derive(Clone)]
 pub struct Checkpoint {
     pub state: Vec<u8>,
@@ -342,6 +346,7 @@ impl Instance<'_> {
 
     /// A checkpoint: the FMU state (serialised by the FMU) and the
     /// communication point it belongs to.
+    #[allow(dead_code)]
     pub fn save(&mut self) -> Result<Checkpoint, String> {
         Ok(Checkpoint {
             state: self.inst.serialized_state()?,
@@ -352,6 +357,7 @@ impl Instance<'_> {
     }
 
     /// Go back to `cp` (taken from an instance of the same FMU).
+    #[allow(dead_code)]
     pub fn restore(&mut self, cp: &Checkpoint) -> Result<(), String> {
         self.inst.restore_state(&cp.state)?;
         (self.t0, self.steps, self.h) = (cp.t0, cp.steps, cp.h);

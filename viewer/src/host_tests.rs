@@ -104,9 +104,12 @@ fn archive(name: &str, files: &[(&str, &[u8])]) -> PathBuf {
 const MD: &[u8] = br#"<fmiModelDescription fmiVersion="2.0" modelName="X" guid="{x}">
 <CoSimulation modelIdentifier="X"/><ModelVariables/></fmiModelDescription>"#;
 
+/// Archive entries: (name, contents).
+type Entries<'a> = Vec<(&'a str, &'a [u8])>;
+
 #[test]
 fn broken_archives_are_refused_by_name() {
-    let cases: [(&str, Vec<(&str, &[u8])>, &str); 4] = [
+    let cases: [(&str, Entries, &str); 4] = [
         (
             "nobin",
             vec![("modelDescription.xml", MD)],
