@@ -3,8 +3,15 @@
 
 fn main() {
     println!("cargo:rerun-if-changed=src/fmi2/logger.c");
-    cc::Build::new()
+    if let Err(e) = cc::Build::new()
         .file("src/fmi2/logger.c")
         .warnings(true)
-        .compile("hydroservo_host_logger");
+        .try_compile("hydroservo_host_logger")
+    {
+        eprintln!(
+            "viewer/build.rs: compiling viewer/src/fmi2/logger.c needs a C compiler: {e}\n\
+             install one (Debian/Ubuntu: apt-get install gcc libc6-dev) or point CC at it"
+        );
+        std::process::exit(1);
+    }
 }

@@ -34,7 +34,10 @@ fn build_cdylib() -> Result<PathBuf, String> {
     crate::cargo_env::as_plain_cargo(&mut cmd);
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
-        return Err("cargo build of the cdylib failed".into());
+        return Err(format!(
+            "`cargo build{} -p hydroservo` (the FMU binary) failed: see the compiler's messages above",
+            if release { " --release" } else { "" }
+        ));
     }
     let so = dir.join("libhydroservo.so");
     if !so.exists() {
