@@ -18,7 +18,7 @@ work=${1:-$(mktemp -d /tmp/hydroservo-fresh.XXXXXX)}
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
 
-if ldconfig -p 2>/dev/null | grep -q 'libclang'; then
+if ldconfig -p 2>/dev/null | grep -qE 'libclang(-[0-9.]+)?\.so'; then
     echo "fresh_clone_check: libclang is installed here; remove it (apt-get remove libclang-dev 'libclang1-*') so the check is honest" >&2
     exit 2
 fi
