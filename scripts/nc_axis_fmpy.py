@@ -18,7 +18,10 @@ connections, so every FMU starts from its partners' initial outputs.
 `Master` keeps its FMU instances: `run()` again resets them with fmi2Reset
 (the dask sweep reuses one master per worker).
 
-    .venv/bin/python scripts/nc_axis_fmpy.py [step_size] [stop_time] [--jacobi]
+    .venv/bin/python scripts/nc_axis_fmpy.py [SSP] [step_size] [stop_time] [--jacobi]
+
+(SSP: any SSP 1.0 archive coupling a FeedAxis and a HydrostaticGuide, whatever
+the components are called; default target/fmu/NCAxis.ssp.)
 """
 
 import pathlib
@@ -154,22 +157,64 @@ class Master:
         self.close()
 
 
-def run(h=1e-3, stop=8.0, ssp=SSP, jacobi=False, parameters=None):
+def run(h=1e-3, stop=8.0, ssp=SSP, jacobi=False, parameters=None, outputs=OUTPUTS):
     """One run on a fresh master."""
     m = Master(ssp, jacobi)
     try:
-        return m.run(stop, h, parameters)
+        return m.run(stop, h, parameters, outputs)
     finally:
         m.close()
 
 
+def outputs_by_model(system):
+    """OUTPUTS for any SSP: the component of the model (FeedAxis,
+    HydrostaticGuide) whatever it is called in the SSD; the keys stay."""
+    model_of = {"axis": "FeedAxis", "guide": "HydrostaticGuide"}
+    by_model = {c.md.modelName: name for name, c in system.components.items()}
+    missing = sorted({model_of[c] for _, c, _ in OUTPUTS} - set(by_model))
+    if missing:
+        raise ssp_system.CouplingError(
+            f"{system.path.name}: no component of model {', '.join(missing)}; "
+            "the summary reads the feed axis and the guide")
+    return [(key, by_model[model_of[c]], v) for key, c, v in OUTPUTS]
+
+
+def cli_args(argv, usage):
+    """[SSP] [step_size] [stop_time] [--jacobi]: an argument ending in .ssp is
+    the archive (default target/fmu/NCAxis.ssp), numbers are step and stop
+    (default: the SSD's experiment)."""
+    ssp, numbers = SSP, []
+    for a in argv:
+        if a.startswith("--"):
+            continue
+        if a.endswith(".ssp"):
+            ssp = pathlib.Path(a)
+            continue
+        try:
+            numbers.append(float(a))
+        except ValueError:
+            sys.exit(f"{usage}\n'{a}' is neither an .ssp archive nor a number")
+    if not ssp.exists():
+        sys.exit(f"{ssp}: no such SSP archive (cargo run --release -p fmu packages NCAxis.ssp)")
+    system = ssp_system.load(ssp)
+    h = numbers[0] if numbers else (system.step_size or 1e-3)
+    stop = numbers[1] if len(numbers) > 1 else system.stop_time
+    return system, h, stop
+
+
+def summary(r, stop, wall):
+    return (f"final x {r['x_table'][-1] * 1e3:.4f} mm, film {r['H_film'].min() * 1e6:.2f}"
+            f"..{r['H_film'].max() * 1e6:.2f} um; {wall:.2f} s wall for {stop:g} s "
+            f"({wall / stop:.3f} s per simulated second)")
+
+
 if __name__ == "__main__":
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    h = float(args[0]) if args else 1e-3
-    stop = float(args[1]) if len(args) > 1 else 8.0
-    w = time.perf_counter()
-    r = run(h, stop, jacobi="--jacobi" in sys.argv)
-    w = time.perf_counter() - w
-    print(f"final x {r['x_table'][-1] * 1e3:.4f} mm, film {r['H_film'].min() * 1e6:.2f}"
-          f"..{r['H_film'].max() * 1e6:.2f} um; {w:.2f} s wall for {stop:g} s "
-          f"({w / stop:.3f} s per simulated second)")
+    usage = "usage: nc_axis_fmpy.py [SSP] [step_size] [stop_time] [--jacobi]"
+    try:
+        system, h, stop = cli_args(sys.argv[1:], usage)
+        w = time.perf_counter()
+        with Master(system, jacobi="--jacobi" in sys.argv) as m:
+            r = m.run(stop, h, outputs=outputs_by_model(system))
+    except ssp_system.CouplingError as e:
+        sys.exit(f"nc_axis_fmpy: {e}")
+    print(f"{system.path.name}: {summary(r, stop, time.perf_counter() - w)}")

@@ -8,11 +8,13 @@ connections.
 libcosim's fixed-step algorithm steps all FMUs on the previous step's outputs
 (Jacobi). Times are integer nanoseconds in libcosim.
 
-    .venv/bin/python scripts/nc_axis_libcosim.py [step_size] [stop_time]
+    .venv/bin/python scripts/nc_axis_libcosim.py [SSP] [step_size] [stop_time]
 """
 
 import pathlib
+import shutil
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -39,10 +41,16 @@ def run(h=1e-3, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS):
 
     system = ssp_system.load(ssp)
     log_output_level(CosimLogLevel.ERROR)
+    # libcosim reads the SSD's element names literally: hand it the same
+    # system written with the standard prefixes
+    tmp = tempfile.mkdtemp(prefix="ssp_std_")
     try:
-        ex = CosimExecution.from_ssp_file(str(ssp), step_size=_ns(h))
+        std = ssp_system.with_standard_prefixes(ssp, pathlib.Path(tmp) / pathlib.Path(ssp).name)
+        ex = CosimExecution.from_ssp_file(str(std), step_size=_ns(h))
     except AssertionError as e:
         raise RuntimeError(f"libcosim could not load {ssp}: {get_last_error_message()}") from e
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
     index = {}
     for info in ex.slave_infos():
         name = info.name.decode()
@@ -74,11 +82,13 @@ def run(h=1e-3, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS):
 
 
 if __name__ == "__main__":
-    h = float(sys.argv[1]) if len(sys.argv) > 1 else 1e-3
-    stop = float(sys.argv[2]) if len(sys.argv) > 2 else 8.0
-    w = time.perf_counter()
-    r = run(h, stop)
-    w = time.perf_counter() - w
-    print(f"{len(r['t'])} points {r['t'][0]}..{r['t'][-1]} s: final x {r['x_table'][-1] * 1e3:.4f} mm, "
-          f"film {r['H_film'].min() * 1e6:.2f}..{r['H_film'].max() * 1e6:.2f} um; "
-          f"{w:.2f} s wall ({w / stop:.3f} s per simulated second)")
+    from nc_axis_fmpy import cli_args, outputs_by_model, summary
+
+    try:
+        system, h, stop = cli_args(sys.argv[1:], "usage: nc_axis_libcosim.py [SSP] [step_size] [stop_time]")
+        w = time.perf_counter()
+        r = run(h, stop, ssp=system.path, outputs=outputs_by_model(system))
+    except (ssp_system.CouplingError, RuntimeError) as e:
+        sys.exit(f"nc_axis_libcosim: {e}")
+    print(f"{system.path.name}: {len(r['t'])} points {r['t'][0]}..{r['t'][-1]} s: "
+          f"{summary(r, stop, time.perf_counter() - w)}")

@@ -180,6 +180,29 @@ def _check_unit(where, unit, units, md, var):
             f"unit mismatch: {where}: the SSD defines '{unit}' differently from the FMU")
 
 
+def with_standard_prefixes(ssp_path, out_path):
+    """A copy of the archive whose SSD is written with the prefixes of the
+    SSP standard (ssd:, ssc:, ssv:, osp:). The same XML to any namespace-aware
+    reader, but libcosim matches the element names literally and rejects a
+    default namespace or other prefixes. Returns `out_path`, or `ssp_path`
+    itself when it already uses them."""
+    ssp_path, out_path = pathlib.Path(ssp_path), pathlib.Path(out_path)
+    with zipfile.ZipFile(ssp_path) as zf:
+        text = zf.read("SystemStructure.ssd").decode("utf-8")
+    if all(f'xmlns:{p}="{ns}"' in text for p, ns in NS.items() if f'"{ns}"' in text) \
+            and "<ssd:SystemStructureDescription" in text:
+        return ssp_path
+    for prefix, ns in NS.items():
+        ET.register_namespace(prefix, ns)
+    root = ET.fromstring(text)
+    new = ET.tostring(root, encoding="unicode", xml_declaration=True)
+    with zipfile.ZipFile(ssp_path) as src, zipfile.ZipFile(out_path, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            data = new.encode("utf-8") if item.filename == "SystemStructure.ssd" else src.read(item)
+            dst.writestr(item, data)
+    return out_path
+
+
 def load(ssp_path, workdir=None) -> System:
     """Read and check `ssp_path`; the FMUs are extracted into `workdir` (by
     default a temporary directory, removed when the System is garbage

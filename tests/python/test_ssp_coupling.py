@@ -146,3 +146,59 @@ def test_a_broken_coupling_stops_every_engine_with_a_clear_error(case, tmp_path)
 def test_a_missing_archive_is_named(tmp_path):
     with pytest.raises(ssp_system.CouplingError, match="no such SSP archive"):
         ssp_system.load(pathlib.Path(tmp_path) / "nothing.ssp")
+
+
+def rewritten(text):
+    """The same system written another way: other namespace prefixes, the
+    description namespace as the default one, other component names."""
+    for old, new in [("ssc", "common"), ("ssv", "pv"), ("osp", "alg")]:
+        text = text.replace(f"<{old}:", f"<{new}:").replace(f"</{old}:", f"</{new}:") \
+                   .replace(f"xmlns:{old}=", f"xmlns:{new}=")
+    text = text.replace("<ssd:", "<").replace("</ssd:", "</").replace("xmlns:ssd=", "xmlns=")
+    for old, new in [("valve", "sv_left"), ("axis", "x_axis"), ("guide", "way_1")]:
+        text = text.replace(f'name="{old}"', f'name="{new}"').replace(f'Element="{old}"', f'Element="{new}"')
+    return text
+
+
+def test_any_prefixes_and_component_names_run_the_same(tmp_path):
+    ssp = variant(tmp_path, rewritten, "Other.ssp")
+    s = ssp_system.load(ssp)
+    assert list(s.components) == ["sv_left", "x_axis", "way_1"]
+    # fmpy master, libcosim and the Rust demo take the path and give the
+    # numbers they give on NCAxis.ssp
+    ours = nc_axis_fmpy.run(1e-3, 0.5)
+    other = nc_axis_fmpy.run(1e-3, 0.5, ssp, outputs=nc_axis_fmpy.outputs_by_model(s))
+    for key in ("x_table", "H_film"):
+        assert (other[key] == ours[key]).all(), key
+    # libcosim (Jacobi) is handed the SSD with the standard prefixes: the same run
+    lc_ours = nc_axis_libcosim.run(1e-3, 0.5)
+    lc = nc_axis_libcosim.run(1e-3, 0.5, ssp, outputs=nc_axis_fmpy.outputs_by_model(s))
+    assert (lc["x_table"] == lc_ours["x_table"]).all()
+    for script in ("nc_axis_fmpy.py", "nc_axis_libcosim.py"):
+        r = subprocess.run([sys.executable, str(REPO / "scripts" / script), str(ssp), "1e-3", "0.5"],
+                           capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        final = (ours if script == "nc_axis_fmpy.py" else lc_ours)["x_table"][-1]
+        assert r.stdout.startswith("Other.ssp: ") and f"final x {final * 1e3:.4f} mm" in r.stdout, r.stdout
+    viewer = viewer_binary()
+    runs = {}
+    for name, path in [("ours", SSP), ("other", ssp)]:
+        r = subprocess.run([str(viewer), "demo", str(path), "--out", str(tmp_path / name), "--no-open"],
+                           capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        runs[name] = [x for x in r.stdout.splitlines() if "wall time" not in x and "wrote" not in x
+                      and "open it" not in x]
+    assert runs["other"][0].endswith("(Other.ssp)")
+    assert runs["other"][1:] == runs["ours"][1:]
+
+
+def test_a_missing_archive_given_on_the_command_line_is_named(tmp_path):
+    missing = str(tmp_path / "nothing.ssp")
+    for script in ("nc_axis_fmpy.py", "nc_axis_libcosim.py"):
+        r = subprocess.run([sys.executable, str(REPO / "scripts" / script), missing],
+                           capture_output=True, text=True, timeout=60)
+        assert r.returncode != 0 and "nothing.ssp: no such SSP archive" in r.stderr, r.stderr
+    r = subprocess.run([str(viewer_binary()), "demo", missing, "--out", str(tmp_path), "--no-open"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode != 0 and "nothing.ssp: no such SSP archive" in r.stderr, r.stderr
+    assert not (tmp_path / "demo.rrd").exists()

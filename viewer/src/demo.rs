@@ -9,16 +9,22 @@ use crate::host::{fmu_dir, Fmu, Instance, Param};
 use crate::out::Output;
 use crate::ssp;
 use rerun::blueprint::{Blueprint, Grid, TimePanel, TimeSeriesView};
+use std::path::Path;
 
-/// The overview's series: (entity, component, variable, display factor).
+/// The overview's series: (entity, model, variable, display factor).
 const SERIES: [(&str, &str, &str, f64); 7] = [
-    ("x_table", "axis", "x_table", 1e3),
-    ("x_ref", "axis", "x_ref", 1e3),
-    ("following_error", "axis", "following_error", 1e6),
-    ("i_cmd", "axis", "i_cmd", 1e3),
-    ("H_film", "guide", "H_film", 1e6),
-    ("straightness_error", "guide", "straightness_error", 1e6),
-    ("F_cut", "axis", "F_cut_total", 1.0),
+    ("x_table", "FeedAxis", "x_table", 1e3),
+    ("x_ref", "FeedAxis", "x_ref", 1e3),
+    ("following_error", "FeedAxis", "following_error", 1e6),
+    ("i_cmd", "FeedAxis", "i_cmd", 1e3),
+    ("H_film", "HydrostaticGuide", "H_film", 1e6),
+    (
+        "straightness_error",
+        "HydrostaticGuide",
+        "straightness_error",
+        1e6,
+    ),
+    ("F_cut", "FeedAxis", "F_cut_total", 1.0),
 ];
 
 fn overview() -> Blueprint {
@@ -94,12 +100,18 @@ fn step(sys: &ssp::System, insts: &mut [Instance], h: f64) -> Result<(), String>
     Ok(())
 }
 
-pub fn run(out: &mut Output) -> Result<String, String> {
+/// The demo on the system of `ssp` (default: the packaged NCAxis.ssp). The
+/// summary reads the components by their FMU's model (FeedAxis,
+/// HydrostaticGuide), whatever the SSD calls them.
+pub fn run(out: &mut Output, ssp: Option<&Path>) -> Result<String, String> {
     // switching to one FMU's recording in the viewer shows its ready layout
     for model in ["ServoValve", "FeedAxis", "HydrostaticGuide"] {
         out.layout(model);
     }
-    let ssp_path = fmu_dir().join("NCAxis.ssp");
+    let ssp_path = ssp.map_or_else(|| fmu_dir().join("NCAxis.ssp"), Path::to_path_buf);
+    if !ssp_path.exists() {
+        return Err(format!("{}: no such SSP archive", ssp_path.display()));
+    }
     let tmp = std::env::temp_dir().join(format!("hydroservo-demo-{}", std::process::id()));
     std::fs::create_dir_all(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
     let loaded = ssp::load(&ssp_path, &tmp).and_then(|sys| {
@@ -115,7 +127,15 @@ pub fn run(out: &mut Output) -> Result<String, String> {
     let _ = std::fs::remove_dir_all(&tmp);
     let (sys, fmus) = loaded.map_err(|e| format!("{}: {e}", ssp_path.display()))?;
     let mut insts = start(&sys, &fmus, out)?;
-    let (axis, guide) = (sys.index("axis")?, sys.index("guide")?);
+    let by_model = |model: &str| {
+        fmus.iter().position(|f| f.md.model_name == model).ok_or_else(|| {
+            format!(
+                "{}: no component of model {model}: the demo's summary reads the feed axis and the guide",
+                ssp_path.display()
+            )
+        })
+    };
+    let (axis, guide) = (by_model("FeedAxis")?, by_model("HydrostaticGuide")?);
     let own = out.viewer_stream("hydroservo-demo", Some(overview()))?;
 
     let h = sys.step.unwrap_or(1e-3);
@@ -133,7 +153,7 @@ pub fn run(out: &mut Output) -> Result<String, String> {
     let waviness = p(&mut insts, guide, "waviness_amplitude")?;
     let probes: Vec<(usize, &str)> = SERIES
         .iter()
-        .map(|(_, c, v, _)| Ok((sys.index(c)?, *v)))
+        .map(|(_, m, v, _)| Ok((by_model(m)?, *v)))
         .collect::<Result<_, String>>()?;
 
     let wall = std::time::Instant::now();

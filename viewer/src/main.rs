@@ -24,7 +24,7 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(name) = args.first().cloned() else {
         eprintln!(
-            "usage: viewer <scenario> [--out DIR] [--no-open]; `viewer list` shows the scenarios"
+            "usage: viewer <scenario> [--out DIR] [--no-open]; viewer demo [SYSTEM.ssp]; `viewer list` shows the scenarios"
         );
         return ExitCode::FAILURE;
     };
@@ -41,12 +41,18 @@ fn main() -> ExitCode {
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from("."));
     let no_open = args.iter().any(|a| a == "--no-open");
+    // `demo [SYSTEM.ssp]`: any SSP 1.0 archive (default target/fmu/NCAxis.ssp)
+    let ssp = args
+        .iter()
+        .skip(1)
+        .find(|a| a.ends_with(".ssp"))
+        .map(PathBuf::from);
     if let Err(e) = std::fs::create_dir_all(&dir) {
         eprintln!("viewer: cannot create {}: {e}", dir.display());
         return ExitCode::FAILURE;
     }
     let mut out = out::Output::new(&name, &dir);
-    let summary = match scenarios::run(&name, &mut out) {
+    let summary = match scenarios::run(&name, &mut out, ssp.as_deref()) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("viewer: {name}: {e}");

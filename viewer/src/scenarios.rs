@@ -9,6 +9,7 @@ use rerun::blueprint::{
     Blueprint, Grid, Spatial2DView, TextLogView, TimePanel, TimeSeriesView, Vertical,
 };
 use std::f64::consts::PI;
+use std::path::Path;
 
 const KGF: f64 = 9.80665;
 const KGF_CM2: f64 = 98_066.5;
@@ -44,8 +45,10 @@ fn recorded(out: &mut Output, instance: &str, root: &str) -> Vec<(&'static str, 
     ]
 }
 
-pub fn run(name: &str, out: &mut Output) -> Result<String, String> {
-    if NAMES.iter().any(|(n, _)| *n == name) {
+/// Run scenario `name`; `ssp` is the demo's system (default: the packaged
+/// `NCAxis.ssp`).
+pub fn run(name: &str, out: &mut Output, ssp: Option<&Path>) -> Result<String, String> {
+    if NAMES.iter().any(|(n, _)| *n == name) && ssp.is_none() {
         crate::host::ensure_fmus()?;
     }
     match name {
@@ -56,7 +59,7 @@ pub fn run(name: &str, out: &mut Output) -> Result<String, String> {
         "guide-load-step" => guide_load_step(out),
         "guide-waviness" => guide_waviness(out),
         "guide-bode" => guide_bode(out),
-        "demo" => crate::demo::run(out),
+        "demo" => crate::demo::run(out, ssp),
         _ => Err(format!("unknown scenario '{name}'")),
     }
 }
