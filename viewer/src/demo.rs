@@ -5,7 +5,8 @@
 //! and libcosim runs load; every FMU instance records itself and the demo
 //! adds an overview recording and prints a summary.
 
-use crate::host::{fmu_dir, Fmu, Instance, Param};
+use crate::host::{fmu_dir, Fmu, Param};
+use crate::master::Master;
 use crate::out::Output;
 use crate::ssp;
 use rerun::blueprint::{Blueprint, Grid, TimePanel, TimeSeriesView};
@@ -54,52 +55,6 @@ fn overview() -> Blueprint {
     .with_time_panel(TimePanel::new().with_timeline("sim_time"))
 }
 
-/// The system, loaded: FMUs imported, instances initialised with the SSP's
-/// parameters plus a recording each; in initialisation mode two
-/// Gauss-Seidel sweeps over the connections give every FMU its partners'
-/// initial outputs (as the fmpy master does).
-fn start<'f>(
-    sys: &ssp::System,
-    fmus: &'f [Fmu],
-    out: &mut Output,
-) -> Result<Vec<Instance<'f>>, String> {
-    let mut insts = Vec::new();
-    for (c, fmu) in sys.components.iter().zip(fmus) {
-        let mut params: Vec<(&str, Param)> =
-            vec![("rerun_recording", Param::Str(out.part(&c.name)))];
-        params.extend(c.params.iter().map(|(k, v)| (k.as_str(), v.clone())));
-        insts.push(fmu.initializing(&c.name, &params, sys.start, sys.stop)?);
-    }
-    for _ in 0..2 {
-        for ci in 0..insts.len() {
-            propagate(sys, &mut insts, ci)?;
-        }
-    }
-    for inst in &mut insts {
-        inst.exit_initialization()?;
-    }
-    Ok(insts)
-}
-
-/// Set component `ci`'s connected inputs from its partners' current outputs.
-fn propagate(sys: &ssp::System, insts: &mut [Instance], ci: usize) -> Result<(), String> {
-    for c in sys.connections.iter().filter(|c| c.to.0 == ci) {
-        let v = insts[c.from.0].get(&c.from.1)?;
-        insts[ci].set(&c.to.1, v)?;
-    }
-    Ok(())
-}
-
-/// One Gauss-Seidel communication step: each FMU in order takes its inputs
-/// from its partners' latest outputs, then steps.
-fn step(sys: &ssp::System, insts: &mut [Instance], h: f64) -> Result<(), String> {
-    for ci in 0..insts.len() {
-        propagate(sys, insts, ci)?;
-        insts[ci].step(h)?;
-    }
-    Ok(())
-}
-
 /// The demo on the system of `ssp` (default: the packaged NCAxis.ssp). The
 /// summary reads the components by their FMU's model (FeedAxis,
 /// HydrostaticGuide), whatever the SSD calls them.
@@ -126,7 +81,9 @@ pub fn run(out: &mut Output, ssp: Option<&Path>) -> Result<String, String> {
     // the importer has unpacked each FMU: the extracted archives can go
     let _ = std::fs::remove_dir_all(&tmp);
     let (sys, fmus) = loaded.map_err(|e| format!("{}: {e}", ssp_path.display()))?;
-    let mut insts = start(&sys, &fmus, out)?;
+    let mut m = Master::start(&sys, &fmus, |name| {
+        vec![("rerun_recording".to_string(), Param::Str(out.part(name)))]
+    })?;
     let by_model = |model: &str| {
         fmus.iter().position(|f| f.md.model_name == model).ok_or_else(|| {
             format!(
@@ -138,22 +95,26 @@ pub fn run(out: &mut Output, ssp: Option<&Path>) -> Result<String, String> {
     let (axis, guide) = (by_model("FeedAxis")?, by_model("HydrostaticGuide")?);
     let own = out.viewer_stream("hydroservo-demo", Some(overview()))?;
 
-    let h = sys.step.unwrap_or(1e-3);
+    let h = m.h;
     let n = ((sys.stop - sys.start) / h).round() as usize;
-    let p = |insts: &mut [Instance], ci: usize, name: &str| insts[ci].get(name);
+    let p = |m: &mut Master, ci: usize, name: &str| m.insts[ci].get(name);
     let (x0, target, feed) = (
-        p(&mut insts, axis, "x0")?,
-        p(&mut insts, axis, "x_target")?,
-        p(&mut insts, axis, "feed_rate")?,
+        p(&mut m, axis, "x0")?,
+        p(&mut m, axis, "x_target")?,
+        p(&mut m, axis, "feed_rate")?,
     );
     let (f_cut, t_cut) = (
-        p(&mut insts, axis, "F_cut_step")?,
-        p(&mut insts, axis, "t_cut_step")?,
+        p(&mut m, axis, "F_cut_step")?,
+        p(&mut m, axis, "t_cut_step")?,
     );
-    let waviness = p(&mut insts, guide, "waviness_amplitude")?;
-    let probes: Vec<(usize, &str)> = SERIES
+    let waviness = p(&mut m, guide, "waviness_amplitude")?;
+    let v_ref = fmus[axis].vr("v_ref")?;
+    let probes: Vec<(usize, u32)> = SERIES
         .iter()
-        .map(|(_, m, v, _)| Ok((by_model(m)?, *v)))
+        .map(|(_, model, v, _)| {
+            let ci = by_model(model)?;
+            Ok((ci, fmus[ci].vr(v)?))
+        })
         .collect::<Result<_, String>>()?;
 
     let wall = std::time::Instant::now();
@@ -166,16 +127,16 @@ pub fn run(out: &mut Output, ssp: Option<&Path>) -> Result<String, String> {
     let mut cutting = false;
     for k in 0..n {
         let t = sys.start + k as f64 * h;
-        step(&sys, &mut insts, h)?;
+        m.step()?;
         let mut row = [0.0; 7];
-        for (j, (ci, name)) in probes.iter().enumerate() {
-            row[j] = insts[*ci].get(name)?;
+        for (j, &(ci, vr)) in probes.iter().enumerate() {
+            row[j] = m.insts[ci].get_vr(vr)?;
         }
         let [x, _, e, _, hf, se, f] = row;
         x_max = x_max.max(x);
         // the cut counts from the step in which it starts
         cutting |= f != 0.0;
-        if (p(&mut insts, axis, "v_ref")? - feed).abs() < 1e-9 && !cutting {
+        if (m.insts[axis].get_vr(v_ref)? - feed).abs() < 1e-9 && !cutting {
             e_cruise += e;
             n_cruise += 1;
         }
@@ -203,10 +164,8 @@ pub fn run(out: &mut Output, ssp: Option<&Path>) -> Result<String, String> {
             .map_err(|e| e.to_string())?;
     }
     own.flush_blocking().map_err(|e| e.to_string())?;
-    let final_x = p(&mut insts, axis, "x_table")?;
-    for inst in insts {
-        inst.finish()?;
-    }
+    let final_x = p(&mut m, axis, "x_table")?;
+    m.finish()?;
 
     let mut s = format!(
         "NC positioning move {x0:.2} m -> {target:.2} m at {:.0} mm/s, {f_cut:.0} N cutting force from t = {t_cut} s ({})\n",

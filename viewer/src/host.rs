@@ -4,7 +4,7 @@
 //! model crate.
 
 use crate::fmi2::{Component, Library};
-use crate::model_description::{ModelDescription, VarType};
+use crate::model_description::{ModelDescription, VarType, Variable};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -19,6 +19,15 @@ pub struct Fmu {
     /// `file://` URI of the unpacked `resources/` folder.
     resource_uri: String,
     pub model: String,
+}
+
+/// A value of any FMI 2.0 type.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Int(i32),
+    Bool(bool),
+    Str(String),
 }
 
 /// A value to set before initialisation.
@@ -290,9 +299,7 @@ impl Drop for Fmu {
     }
 }
 
-/// A saved instance: see [`Instance::save`]. (Tested now; the scenarios do
-/// not rewind, the debugger will.)
-#[allow(dead_code)]
+/// A saved instance: see [`Instance::save`].
 #[derive(Clone)]
 pub struct Checkpoint {
     pub state: Vec<u8>,
@@ -313,6 +320,61 @@ pub struct Instance<'a> {
 }
 
 impl Instance<'_> {
+    /// The FMU this is an instance of.
+    pub fn fmu(&self) -> &Fmu {
+        self.fmu
+    }
+
+    /// Real value by value reference (resolved once from the XML).
+    pub fn get_vr(&mut self, vr: u32) -> Result<f64, String> {
+        let mut v = [0.0];
+        self.inst.get_real(&[vr], &mut v)?;
+        Ok(v[0])
+    }
+
+    pub fn set_vr(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        self.inst.set_real(&[vr], &[value])?;
+        Ok(())
+    }
+
+    /// The current value of `v` (any type), through the getter of its type.
+    pub fn value(&mut self, v: &Variable) -> Result<Value, String> {
+        let vr = [v.vr];
+        Ok(match v.ty {
+            VarType::Real => {
+                let mut x = [0.0];
+                self.inst.get_real(&vr, &mut x)?;
+                Value::Real(x[0])
+            }
+            VarType::Integer | VarType::Enumeration => {
+                let mut x = [0];
+                self.inst.get_integer(&vr, &mut x)?;
+                Value::Int(x[0])
+            }
+            VarType::Boolean => {
+                let mut x = [false];
+                self.inst.get_boolean(&vr, &mut x)?;
+                Value::Bool(x[0])
+            }
+            VarType::String => Value::Str(self.inst.get_string(&vr)?.pop().unwrap_or_default()),
+        })
+    }
+
+    /// Set `v` (any type) through the setter of its type.
+    pub fn set_value(&mut self, v: &Variable, value: &Value) -> Result<(), String> {
+        let vr = [v.vr];
+        match (v.ty, value) {
+            (VarType::Real, Value::Real(x)) => self.inst.set_real(&vr, &[*x]),
+            (VarType::Integer | VarType::Enumeration, Value::Int(x)) => {
+                self.inst.set_integer(&vr, &[*x])
+            }
+            (VarType::Boolean, Value::Bool(b)) => self.inst.set_boolean(&vr, &[*b]),
+            (VarType::String, Value::Str(s)) => self.inst.set_string(&vr, &[s.as_str()]),
+            (ty, value) => return Err(format!("{} is {ty:?}, not {value:?}", v.name)),
+        }?;
+        Ok(())
+    }
+
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
         let vr = self.fmu.vr(name)?;
         self.inst.set_real(&[vr], &[value])?;
@@ -346,7 +408,6 @@ impl Instance<'_> {
 
     /// A checkpoint: the FMU state (serialised by the FMU) and the
     /// communication point it belongs to.
-    #[allow(dead_code)]
     pub fn save(&mut self) -> Result<Checkpoint, String> {
         Ok(Checkpoint {
             state: self.inst.serialized_state()?,
@@ -357,7 +418,6 @@ impl Instance<'_> {
     }
 
     /// Go back to `cp` (taken from an instance of the same FMU).
-    #[allow(dead_code)]
     pub fn restore(&mut self, cp: &Checkpoint) -> Result<(), String> {
         self.inst.restore_state(&cp.state)?;
         (self.t0, self.steps, self.h) = (cp.t0, cp.steps, cp.h);

@@ -11,6 +11,7 @@ mod cargo_env;
 mod demo;
 mod fmi2;
 mod host;
+mod master;
 mod measure;
 mod model_description;
 mod out;

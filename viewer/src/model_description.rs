@@ -27,7 +27,16 @@ pub struct Variable {
     pub ty: VarType,
     pub start: Option<String>,
     pub unit: Option<String>,
+    pub display_unit: Option<String>,
     pub description: String,
+}
+
+/// `<DisplayUnit>`: display = factor · value + offset.
+#[derive(Clone, Debug)]
+pub struct DisplayUnit {
+    pub name: String,
+    pub factor: f64,
+    pub offset: f64,
 }
 
 #[allow(dead_code)]
@@ -40,6 +49,8 @@ pub struct ModelDescription {
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
     pub variables: Vec<Variable>,
+    /// `<UnitDefinitions>`: unit name → its display units.
+    pub units: HashMap<String, Vec<DisplayUnit>>,
     by_name: HashMap<String, usize>,
 }
 
@@ -114,9 +125,33 @@ impl ModelDescription {
                     ty,
                     start: te.attribute("start").map(str::to_string),
                     unit: te.attribute("unit").map(str::to_string),
+                    display_unit: te.attribute("displayUnit").map(str::to_string),
                     description: sv.attribute("description").unwrap_or("").to_string(),
                 });
             }
+        }
+        let mut units = HashMap::new();
+        for u in root
+            .children()
+            .filter(|n| n.has_tag_name("UnitDefinitions"))
+            .flat_map(|d| d.children().filter(|n| n.has_tag_name("Unit")))
+        {
+            let mut list = Vec::new();
+            for d in u.children().filter(|n| n.has_tag_name("DisplayUnit")) {
+                let num = |a: &str, default: f64| -> Result<f64, String> {
+                    d.attribute(a).map_or(Ok(default), |x| {
+                        x.parse().map_err(|_| {
+                            format!("{origin}: DisplayUnit {a}=\"{x}\" is not a number")
+                        })
+                    })
+                };
+                list.push(DisplayUnit {
+                    name: need(d, "name")?,
+                    factor: num("factor", 1.0)?,
+                    offset: num("offset", 0.0)?,
+                });
+            }
+            units.insert(need(u, "name")?, list);
         }
         let by_name = variables
             .iter()
@@ -130,12 +165,58 @@ impl ModelDescription {
             can_get_and_set_fmu_state: attr_bool(cs, "canGetAndSetFMUstate"),
             can_serialize_fmu_state: attr_bool(cs, "canSerializeFMUstate"),
             variables,
+            units,
             by_name,
         })
     }
 
     pub fn variable(&self, name: &str) -> Option<&Variable> {
         self.by_name.get(name).map(|&i| &self.variables[i])
+    }
+
+    /// The units `v` can be given in: its own (factor 1) and its display
+    /// units, as (name, factor, offset) with display = factor · SI + offset.
+    pub fn units_of(&self, v: &Variable) -> Vec<(String, f64, f64)> {
+        let Some(u) = &v.unit else { return Vec::new() };
+        let mut out = vec![(u.clone(), 1.0, 0.0)];
+        for d in self.units.get(u).into_iter().flatten() {
+            out.push((d.name.clone(), d.factor, d.offset));
+        }
+        out
+    }
+
+    /// `value` given in `unit` (None: the variable's own unit) → the
+    /// variable's unit. A unit that does not fit lists the ones that do.
+    pub fn to_own_unit(&self, v: &Variable, value: f64, unit: Option<&str>) -> Result<f64, String> {
+        let Some(unit) = unit else { return Ok(value) };
+        let units = self.units_of(v);
+        match units.iter().find(|(n, _, _)| n == unit) {
+            Some((_, f, o)) => Ok((value - o) / f),
+            None if units.is_empty() => {
+                Err(format!("{} has no unit: give the value alone", v.name))
+            }
+            None => Err(format!(
+                "{} is in {}: '{unit}' does not fit; use one of {}",
+                v.name,
+                units[0].0,
+                units
+                    .iter()
+                    .map(|u| u.0.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )),
+        }
+    }
+
+    /// A value of `v` in `unit`, or in its display unit when None (and the
+    /// unit's name, "" without one).
+    pub fn in_unit(&self, v: &Variable, si: f64, unit: Option<&str>) -> (f64, String) {
+        let units = self.units_of(v);
+        let want = unit.or(v.display_unit.as_deref()).or(v.unit.as_deref());
+        match units.iter().find(|(n, _, _)| Some(n.as_str()) == want) {
+            Some((n, f, o)) => (f * si + o, n.clone()),
+            None => (si, v.unit.clone().unwrap_or_default()),
+        }
     }
 }
 
@@ -146,8 +227,13 @@ mod tests {
     const MD: &str = r#"<?xml version="1.0"?>
 <fmiModelDescription fmiVersion="2.0" modelName="M" guid="{g}">
   <CoSimulation modelIdentifier="Mid" canGetAndSetFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="um" factor="1e6"/></Unit>
+    <Unit name="K"><BaseUnit K="1"/><DisplayUnit name="degC" offset="-273.15"/></Unit>
+  </UnitDefinitions>
   <ModelVariables>
-    <ScalarVariable name="x" valueReference="7" causality="output"><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="x" valueReference="7" causality="output"><Real unit="m" displayUnit="um"/></ScalarVariable>
+    <ScalarVariable name="T" valueReference="8"><Real unit="K"/></ScalarVariable>
     <ScalarVariable name="on" valueReference="2" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
     <ScalarVariable name="s" valueReference="3"><String start="a"/></ScalarVariable>
   </ModelVariables>
@@ -178,6 +264,24 @@ mod tests {
             ("local", "continuous")
         );
         assert!(md.variable("y").is_none());
+    }
+
+    #[test]
+    fn display_units_convert_both_ways() {
+        let md = ModelDescription::parse(MD, "t.xml").unwrap();
+        let (x, t) = (md.variable("x").unwrap(), md.variable("T").unwrap());
+        assert_eq!(md.to_own_unit(x, 400.0, Some("um")).unwrap(), 400e-6);
+        assert_eq!(md.to_own_unit(x, 0.5, None).unwrap(), 0.5);
+        assert!((md.to_own_unit(t, 20.0, Some("degC")).unwrap() - 293.15).abs() < 1e-12);
+        assert_eq!(md.in_unit(x, 2e-6, None), (2.0, "um".to_string()));
+        assert_eq!(md.in_unit(x, 2e-6, Some("m")), (2e-6, "m".to_string()));
+        let e = md.to_own_unit(x, 1.0, Some("bar")).unwrap_err();
+        assert!(e.contains("'bar' does not fit; use one of m, um"), "{e}");
+        let on = md.variable("on").unwrap();
+        assert!(md
+            .to_own_unit(on, 1.0, Some("m"))
+            .unwrap_err()
+            .contains("has no unit"));
     }
 
     #[test]
