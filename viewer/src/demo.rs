@@ -5,7 +5,7 @@
 //! and libcosim runs load; every FMU instance records itself and the demo
 //! adds an overview recording and prints a summary.
 
-use crate::host::{fmu_dir, Fmu, Param};
+use crate::host::{fmu_dir, Param};
 use crate::master::Master;
 use crate::out::Output;
 use crate::ssp;
@@ -67,20 +67,7 @@ pub fn run(out: &mut Output, ssp: Option<&Path>) -> Result<String, String> {
     if !ssp_path.exists() {
         return Err(format!("{}: no such SSP archive", ssp_path.display()));
     }
-    let tmp = std::env::temp_dir().join(format!("hydroservo-demo-{}", std::process::id()));
-    std::fs::create_dir_all(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
-    let loaded = ssp::load(&ssp_path, &tmp).and_then(|sys| {
-        let fmus = sys
-            .components
-            .iter()
-            .map(|c| Fmu::load_path(&c.fmu, &c.model))
-            .collect::<Result<Vec<_>, _>>()?;
-        sys.check_against(&fmus)?;
-        Ok((sys, fmus))
-    });
-    // the importer has unpacked each FMU: the extracted archives can go
-    let _ = std::fs::remove_dir_all(&tmp);
-    let (sys, fmus) = loaded.map_err(|e| format!("{}: {e}", ssp_path.display()))?;
+    let (sys, fmus) = ssp::load_with_fmus(&ssp_path)?;
     let mut m = Master::start(&sys, &fmus, |name| {
         vec![("rerun_recording".to_string(), Param::Str(out.part(name)))]
     })?;

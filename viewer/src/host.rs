@@ -320,11 +320,6 @@ pub struct Instance<'a> {
 }
 
 impl Instance<'_> {
-    /// The FMU this is an instance of.
-    pub fn fmu(&self) -> &Fmu {
-        self.fmu
-    }
-
     /// Real value by value reference (resolved once from the XML).
     pub fn get_vr(&mut self, vr: u32) -> Result<f64, String> {
         let mut v = [0.0];

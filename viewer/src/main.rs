@@ -8,6 +8,7 @@
 
 #[path = "../../fmu/src/cargo_env.rs"]
 mod cargo_env;
+mod debug;
 mod demo;
 mod fmi2;
 mod host;
@@ -29,6 +30,9 @@ fn main() -> ExitCode {
         );
         return ExitCode::FAILURE;
     };
+    if name == "debug" {
+        return debug::main(&args[1..]);
+    }
     if name == "list" {
         for (n, d) in scenarios::NAMES {
             println!("{n:18} {d}");

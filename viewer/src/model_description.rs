@@ -48,6 +48,9 @@ pub struct ModelDescription {
     pub model_identifier: String,
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
+    /// `DefaultExperiment` stop time and step size, when given.
+    pub default_stop: Option<f64>,
+    pub default_step: Option<f64>,
     pub variables: Vec<Variable>,
     /// `<UnitDefinitions>`: unit name → its display units.
     pub units: HashMap<String, Vec<DisplayUnit>>,
@@ -130,6 +133,9 @@ impl ModelDescription {
                 });
             }
         }
+        let experiment = root
+            .children()
+            .find(|n| n.has_tag_name("DefaultExperiment"));
         let mut units = HashMap::new();
         for u in root
             .children()
@@ -164,6 +170,8 @@ impl ModelDescription {
             model_identifier: need(cs, "modelIdentifier")?,
             can_get_and_set_fmu_state: attr_bool(cs, "canGetAndSetFMUstate"),
             can_serialize_fmu_state: attr_bool(cs, "canSerializeFMUstate"),
+            default_stop: experiment.and_then(|x| x.attribute("stopTime")?.parse().ok()),
+            default_step: experiment.and_then(|x| x.attribute("stepSize")?.parse().ok()),
             variables,
             units,
             by_name,

@@ -222,6 +222,29 @@ impl System {
     }
 }
 
+/// Read `ssp`, import its FMUs (unpacked by the host, the extracted archives
+/// removed) and check the connectors against the FMUs' own variables.
+pub fn load_with_fmus(ssp: &Path) -> Result<(System, Vec<crate::host::Fmu>), String> {
+    static N: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let tmp = std::env::temp_dir().join(format!(
+        "hydroservo-ssp-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+    ));
+    std::fs::create_dir_all(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    let loaded = load(ssp, &tmp).and_then(|sys| {
+        let fmus = sys
+            .components
+            .iter()
+            .map(|c| crate::host::Fmu::load_path(&c.fmu, &c.model))
+            .collect::<Result<Vec<_>, _>>()?;
+        sys.check_against(&fmus)?;
+        Ok((sys, fmus))
+    });
+    let _ = std::fs::remove_dir_all(&tmp);
+    loaded.map_err(|e| format!("{}: {e}", ssp.display()))
+}
+
 /// Read `ssp` (a zip archive) and extract its FMUs into `dir`.
 pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
     let file = std::fs::File::open(ssp).map_err(|e| format!("{}: {e}", ssp.display()))?;

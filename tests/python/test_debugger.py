@@ -1,0 +1,180 @@
+"""`viewer debug --script`: scripted sessions over NCAxis.ssp checked against an
+independent fmpy run of the same SSP (scripts/nc_axis_fmpy.py, the same
+Gauss-Seidel master): printed values, where breakpoints stop, bit-exact replay
+after restore and reverse-step, and specific errors that leave the session
+running."""
+
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import FMU_DIR, REPO, fmu_file
+from recording_util import viewer_binary
+
+sys.path.insert(0, str(REPO / "scripts"))
+import nc_axis_fmpy  # noqa: E402
+
+SSP = FMU_DIR / "NCAxis.ssp"
+H = 1e-3
+# "axis.x_table = 250.447704 mm [0.2504477037848846 m]" or "... = 0.25 m"
+VALUE = re.compile(r"^(?:\d+: )?(\w+)\.(\w+) = (?:\S+ \S+ \[(\S+) \S*\]|(\S+)(?: \S+)?)$")
+STOP = re.compile(r"^t = (\S+) s \(step (\d+)\)$")
+
+
+def debug(tmp_path, script, *args):
+    f = tmp_path / "session.hsdbg"
+    f.write_text(script)
+    r = subprocess.run([str(viewer_binary()), "debug", *args, "--script", str(f), "--out", str(tmp_path)],
+                       capture_output=True, text=True, timeout=300)
+    return r
+
+
+def blocks(stdout):
+    """The output after each echoed command: [(command, [lines])]."""
+    out = []
+    for line in stdout.splitlines():
+        if line.startswith("(hsdbg) "):
+            out.append((line[8:], []))
+        elif out:
+            out[-1][1].append(line)
+    return out
+
+
+def values(lines):
+    """{component.variable: SI value} printed in `lines`."""
+    got = {}
+    for line in lines:
+        m = VALUE.match(line)
+        if m:
+            got[f"{m.group(1)}.{m.group(2)}"] = float(m.group(3) or m.group(4))
+    return got
+
+
+def step_of(lines):
+    for line in lines:
+        m = STOP.match(line)
+        if m:
+            return int(m.group(2))
+    raise AssertionError(f"no stop line in {lines}")
+
+
+@pytest.fixture(scope="module")
+def fmpy_run():
+    outputs = [("following_error", "axis", "following_error"), ("x_table", "axis", "x_table"),
+               ("y_spool", "valve", "y_spool"), ("straightness_error", "guide", "straightness_error")]
+    return nc_axis_fmpy.run(H, 3.2, SSP, outputs=outputs)
+
+
+def test_a_session_prints_what_fmpy_computes_and_stops_where_fmpy_crosses(tmp_path, fmpy_run):
+    r = debug(tmp_path, """
+break when axis.following_error > 400 um
+continue
+print axis.following_error axis.x_table valve.y_spool
+delete 1
+break at 3.02
+continue
+print guide.straightness_error axis.x_table
+""")
+    assert r.returncode == 0, r.stdout + r.stderr
+    b = blocks(r.stdout)
+    # the hit: the first communication point where fmpy's trajectory exceeds 400 um
+    k_fmpy = int(np.argmax(fmpy_run["following_error"] > 400e-6))
+    assert fmpy_run["following_error"][k_fmpy - 1] <= 400e-6 < fmpy_run["following_error"][k_fmpy]
+    hit = b[1][1]
+    assert step_of(hit) == k_fmpy, hit
+    assert hit[0].startswith("Breakpoint 1: axis.following_error > 400 um:")
+    # the crossing time is interpolated inside the step
+    cross = float(re.search(r"crossed at t = (\S+) s", hit[0]).group(1))
+    assert (k_fmpy - 1) * H < cross < k_fmpy * H
+    assert step_of(b[5][1]) == 3020
+    for (cmd, lines), k, n in [(b[2], k_fmpy, 3), (b[6], 3020, 2)]:
+        got = values(lines)
+        assert len(got) == n, lines
+        for key, v in got.items():
+            ref = fmpy_run[key.split(".")[1]][k]
+            assert v == pytest.approx(ref, rel=1e-12, abs=1e-18), (cmd, key)
+
+
+def test_restore_and_reverse_step_replay_bit_for_bit(tmp_path):
+    r = debug(tmp_path, """
+step 1234
+checkpoint a
+step 300
+print axis.x_table valve.y_spool guide.H_film
+restore a
+step 300
+print axis.x_table valve.y_spool guide.H_film
+step 250
+reverse-step 250
+print axis.x_table valve.y_spool guide.H_film
+reverse-step 5000
+run
+""", "--checkpoint-every", "100")
+    assert r.returncode == 0, r.stdout + r.stderr
+    b = blocks(r.stdout)
+    first, replayed, reversed_ = values(b[3][1]), values(b[6][1]), values(b[9][1])
+    assert len(first) == 3 and first == replayed == reversed_
+    assert step_of(b[8][1]) == 1534
+    # back past the start: at the start
+    assert step_of(b[10][1]) == 0
+    assert "reached the stop time" in "\n".join(b[11][1])
+
+
+def test_bad_commands_say_what_is_wrong_and_the_session_goes_on(tmp_path):
+    r = debug(tmp_path, """
+print axis.x_tabel
+print axel.x_table
+break when axis.x_table > 3 bar
+contiue
+set axis.M 10
+restore nowhere
+expect axis.x_table > 1 m
+step 2
+print axis.x_table
+""")
+    assert r.returncode == 1
+    b = dict((c, "\n".join(lines)) for c, lines in blocks(r.stdout))
+    assert "axis has no variable 'x_tabel'; closest: x_table" in b["print axis.x_tabel"]
+    assert "no component 'axel' (did you mean axis?)" in b["print axel.x_table"]
+    assert "'bar' does not fit; use one of m, um, mm, cm" in b["break when axis.x_table > 3 bar"]
+    assert "did you mean continue?" in b["contiue"]
+    # a fixed parameter after initialisation: the FMU's own words
+    assert "error: fmi2SetReal" in b["set axis.M 10"] and "M" in b["set axis.M 10"]
+    assert "no checkpoint 'nowhere'" in b["restore nowhere"]
+    assert "expect failed at t = 0 s: axis.x_table = 0.25 m, not > 1 m" in b["expect axis.x_table > 1 m"]
+    assert "t = 0.002 s (step 2)" in b["step 2"]
+    assert "axis.x_table =" in b["print axis.x_table"]
+
+
+def test_a_single_fmu_is_debugged_with_inputs_held(tmp_path):
+    fmu = fmu_file("ServoValve")
+    r = debug(tmp_path, """
+set i_diff 10 mA
+step 100
+print ServoValve.y_spool ServoValve.Q_A
+""", str(fmu))
+    assert r.returncode == 0, r.stdout + r.stderr
+    got = values(blocks(r.stdout)[2][1])
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy import extract, read_model_description
+
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    d = extract(str(fmu), str(tmp_path / "x"))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="ServoValve", instanceName="ref")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0, stopTime=float(md.defaultExperiment.stopTime) if md.defaultExperiment else 10.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.setReal([vr["i_diff"]], [10e-3])
+    for k in range(100):
+        s.doStep(k * H, H)
+    ref = s.getReal([vr["y_spool"], vr["Q_A"]])
+    s.terminate()
+    s.freeInstance()
+    assert got["ServoValve.y_spool"] == pytest.approx(ref[0], rel=1e-12)
+    assert got["ServoValve.Q_A"] == pytest.approx(ref[1], rel=1e-12)
+    assert ref[0] > 0 and ref[1] > 0

@@ -1,0 +1,317 @@
+//! The debugger's commands: parsing one line, and the help table.
+
+/// A comparison of a break or expect condition.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Op {
+    Lt,
+    Le,
+    Gt,
+    Ge,
+}
+
+impl Op {
+    pub fn holds(self, a: f64, b: f64) -> bool {
+        match self {
+            Op::Lt => a < b,
+            Op::Le => a <= b,
+            Op::Gt => a > b,
+            Op::Ge => a >= b,
+        }
+    }
+
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Op::Lt => "<",
+            Op::Le => "<=",
+            Op::Gt => ">",
+            Op::Ge => ">=",
+        }
+    }
+}
+
+/// `component.variable OP VALUE [unit]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Condition {
+    pub target: String,
+    pub op: Op,
+    pub value: f64,
+    pub unit: Option<String>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    Step(u64),
+    Continue(Option<f64>),
+    Run,
+    BreakWhen(Condition),
+    BreakAt(f64),
+    InfoBreakpoints,
+    Delete(usize),
+    Enable(usize, bool),
+    Print(Vec<String>),
+    InfoComponent(String),
+    Display(String),
+    Undisplay(usize),
+    Set(String, String, Option<String>),
+    Force(String, f64, Option<String>),
+    Release(String),
+    Checkpoint(Option<String>),
+    Restore(String),
+    InfoCheckpoints,
+    ReverseStep(u64),
+    ReverseContinue,
+    Expect(Condition),
+    Source(String),
+    Help(Option<String>),
+    Quit,
+}
+
+/// (name, synopsis, example) of every command, for `help`.
+pub const HELP: &[(&str, &str, &str)] = &[
+    ("step", "step [N] — N communication steps (default 1)", "step 100"),
+    ("continue", "continue [until T] — run to the next breakpoint, the time T [s] or the stop time", "continue until 3.1"),
+    ("run", "run — restart from the start time, keeping the breakpoints", "run"),
+    ("break", "break when C.V OP VALUE [unit] | break at T — stop where the condition starts to hold (OP: < <= > >=)", "break when axis.following_error > 400 um"),
+    ("info", "info breakpoints | info checkpoints | info COMPONENT — list them; every variable of a component with its value", "info valve"),
+    ("delete", "delete N — remove breakpoint N", "delete 1"),
+    ("enable", "enable N — switch breakpoint N on", "enable 1"),
+    ("disable", "disable N — switch breakpoint N off", "disable 1"),
+    ("print", "print C.V ... — values in the display unit and SI", "print axis.x_table guide.H_film"),
+    ("display", "display C.V — print it at every stop", "display guide.straightness_error"),
+    ("undisplay", "undisplay N — stop displaying number N", "undisplay 1"),
+    ("set", "set C.V VALUE [unit] — an input or tunable parameter (true/false, \"text\" for other types)", "set valve.dither_amplitude 0 mA"),
+    ("force", "force C.INPUT VALUE [unit] — hold a connected input at a value", "force valve.i_diff 5 mA"),
+    ("release", "release C.INPUT — back to its connection", "release valve.i_diff"),
+    ("checkpoint", "checkpoint [NAME] — save every FMU's state and the master's", "checkpoint before-cut"),
+    ("restore", "restore NAME — go back to a checkpoint", "restore before-cut"),
+    ("reverse-step", "reverse-step [N] — N steps back, replayed from the automatic checkpoints", "reverse-step 10"),
+    ("reverse-continue", "reverse-continue — back to the previous breakpoint hit", "reverse-continue"),
+    ("expect", "expect C.V OP VALUE [unit] — fail the script unless it holds now", "expect axis.x_table > 299 mm"),
+    ("source", "source FILE — run the commands of a file", "source session.hsdbg"),
+    ("help", "help [COMMAND] — this list, or one command", "help break"),
+    ("quit", "quit — end (recordings flushed, FMUs freed); also Ctrl-D", "quit"),
+];
+
+fn number(s: &str, what: &str) -> Result<f64, String> {
+    s.parse::<f64>()
+        .ok()
+        .filter(|x| x.is_finite())
+        .ok_or_else(|| format!("{what}: '{s}' is not a number"))
+}
+
+fn count(s: Option<&&str>, what: &str) -> Result<u64, String> {
+    s.map_or(Ok(1), |s| {
+        s.parse::<u64>()
+            .map_err(|_| format!("{what}: '{s}' is not a count"))
+    })
+}
+
+fn index(s: Option<&&str>, what: &str) -> Result<usize, String> {
+    let s = s.ok_or_else(|| format!("{what} needs a number (see `info breakpoints`)"))?;
+    s.parse::<usize>()
+        .map_err(|_| format!("{what}: '{s}' is not a number"))
+}
+
+fn condition(w: &[&str], what: &str) -> Result<Condition, String> {
+    let usage = format!("usage: {what} component.variable OP VALUE [unit], OP one of < <= > >=");
+    if w.len() < 3 || w.len() > 4 {
+        return Err(usage);
+    }
+    let op = match w[1] {
+        "<" => Op::Lt,
+        "<=" => Op::Le,
+        ">" => Op::Gt,
+        ">=" => Op::Ge,
+        o => return Err(format!("'{o}' is not a comparison; {usage}")),
+    };
+    Ok(Condition {
+        target: w[0].to_string(),
+        op,
+        value: number(w[2], what)?,
+        unit: w.get(3).map(|u| u.to_string()),
+    })
+}
+
+/// Parse one line (without comments; blank lines are `None`).
+pub fn parse(line: &str) -> Result<Option<Command>, String> {
+    let line = line.split('#').next().unwrap_or("").trim();
+    let w: Vec<&str> = line.split_whitespace().collect();
+    let Some(&head) = w.first() else {
+        return Ok(None);
+    };
+    let rest = &w[1..];
+    let need = |n: usize, usage: &str| {
+        if rest.len() < n {
+            Err(format!("usage: {usage}"))
+        } else {
+            Ok(())
+        }
+    };
+    let c = match head {
+        "step" | "s" => Command::Step(count(rest.first(), "step")?),
+        "continue" | "c" => match rest {
+            [] => Command::Continue(None),
+            ["until", t] => Command::Continue(Some(number(t, "continue until")?)),
+            _ => return Err("usage: continue [until T]".into()),
+        },
+        "run" => Command::Run,
+        "break" | "b" => match rest.first() {
+            Some(&"when") => Command::BreakWhen(condition(&rest[1..], "break when")?),
+            Some(&"at") if rest.len() == 2 => Command::BreakAt(number(rest[1], "break at")?),
+            _ => return Err("usage: break when C.V OP VALUE [unit] | break at T".into()),
+        },
+        "info" | "i" => match rest {
+            ["breakpoints" | "break" | "b"] => Command::InfoBreakpoints,
+            ["checkpoints"] => Command::InfoCheckpoints,
+            [c] => Command::InfoComponent(c.to_string()),
+            _ => return Err("usage: info breakpoints | info checkpoints | info COMPONENT".into()),
+        },
+        "delete" => Command::Delete(index(rest.first(), "delete")?),
+        "enable" => Command::Enable(index(rest.first(), "enable")?, true),
+        "disable" => Command::Enable(index(rest.first(), "disable")?, false),
+        "print" | "p" => {
+            need(1, "print C.V ...")?;
+            Command::Print(rest.iter().map(|s| s.to_string()).collect())
+        }
+        "display" => {
+            need(1, "display C.V")?;
+            Command::Display(rest[0].to_string())
+        }
+        "undisplay" => Command::Undisplay(index(rest.first(), "undisplay")?),
+        "set" => {
+            if !(2..=3).contains(&rest.len()) {
+                return Err("usage: set C.V VALUE [unit]".into());
+            }
+            Command::Set(
+                rest[0].to_string(),
+                rest[1].to_string(),
+                rest.get(2).map(|u| u.to_string()),
+            )
+        }
+        "force" => {
+            if !(2..=3).contains(&rest.len()) {
+                return Err("usage: force C.INPUT VALUE [unit]".into());
+            }
+            Command::Force(
+                rest[0].to_string(),
+                number(rest[1], "force")?,
+                rest.get(2).map(|u| u.to_string()),
+            )
+        }
+        "release" => {
+            need(1, "release C.INPUT")?;
+            Command::Release(rest[0].to_string())
+        }
+        "checkpoint" => Command::Checkpoint(rest.first().map(|s| s.to_string())),
+        "restore" => {
+            need(1, "restore NAME")?;
+            Command::Restore(rest[0].to_string())
+        }
+        "reverse-step" | "rs" => Command::ReverseStep(count(rest.first(), "reverse-step")?),
+        "reverse-continue" | "rc" => Command::ReverseContinue,
+        "expect" => Command::Expect(condition(rest, "expect")?),
+        "source" => {
+            need(1, "source FILE")?;
+            Command::Source(rest.join(" "))
+        }
+        "help" | "h" => Command::Help(rest.first().map(|s| s.to_string())),
+        "quit" | "q" | "exit" => Command::Quit,
+        other => {
+            let names: Vec<&str> = HELP.iter().map(|(n, _, _)| *n).collect();
+            return Err(format!(
+                "unknown command '{other}'{}; `help` lists them",
+                closest(other, &names)
+                    .map(|c| format!(" (did you mean {c}?)"))
+                    .unwrap_or_default()
+            ));
+        }
+    };
+    Ok(Some(c))
+}
+
+/// Levenshtein distance.
+fn distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+/// The names closest to `name` (up to three, within a third of its length),
+/// joined with ", ".
+pub fn closest(name: &str, names: &[&str]) -> Option<String> {
+    let mut scored: Vec<(usize, &str)> = names
+        .iter()
+        .map(|n| (distance(&name.to_lowercase(), &n.to_lowercase()), *n))
+        .filter(|(d, _)| *d <= (name.len() / 3).max(2))
+        .collect();
+    scored.sort();
+    let best: Vec<&str> = scored.iter().take(3).map(|(_, n)| *n).collect();
+    (!best.is_empty()).then(|| best.join(", "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn conditions_and_counts_parse() {
+        assert_eq!(
+            parse("break when axis.following_error > 400 um # a comment").unwrap(),
+            Some(Command::BreakWhen(Condition {
+                target: "axis.following_error".into(),
+                op: Op::Gt,
+                value: 400.0,
+                unit: Some("um".into())
+            }))
+        );
+        assert_eq!(parse("step").unwrap(), Some(Command::Step(1)));
+        assert_eq!(parse("  s 250 ").unwrap(), Some(Command::Step(250)));
+        assert_eq!(
+            parse("continue until 3.5").unwrap(),
+            Some(Command::Continue(Some(3.5)))
+        );
+        assert_eq!(parse("# only a comment").unwrap(), None);
+        assert!(Op::Le.holds(1.0, 1.0) && !Op::Lt.holds(1.0, 1.0));
+    }
+
+    #[test]
+    fn bad_lines_say_what_is_expected() {
+        let e = parse("break when axis.x ~ 3").unwrap_err();
+        assert!(e.contains("'~' is not a comparison"), "{e}");
+        let e = parse("step many").unwrap_err();
+        assert!(e.contains("'many' is not a count"), "{e}");
+        let e = parse("contiue").unwrap_err();
+        assert!(e.contains("did you mean continue"), "{e}");
+        let e = parse("break at NaN").unwrap_err();
+        assert!(e.contains("not a number"), "{e}");
+    }
+
+    #[test]
+    fn every_command_has_help_and_parses_its_example() {
+        for (name, synopsis, example) in HELP {
+            assert!(synopsis.starts_with(name), "{name}");
+            let c = parse(example).unwrap_or_else(|e| panic!("{example}: {e}"));
+            assert!(c.is_some(), "{example}");
+        }
+    }
+
+    #[test]
+    fn closest_names_are_offered() {
+        let names = ["x_table", "v_table", "following_error", "F_normal"];
+        assert_eq!(closest("x_tabel", &names).as_deref(), Some("x_table"));
+        assert_eq!(
+            closest("y_table", &names).as_deref(),
+            Some("v_table, x_table")
+        );
+        assert_eq!(closest("zzzzzzzz", &names), None);
+    }
+}

@@ -1,0 +1,225 @@
+//! `viewer debug [SYSTEM.ssp | X.fmu] [--script FILE] [--out DIR]
+//! [--checkpoint-every K]` — the interactive co-simulation debugger.
+//!
+//! Loads the system through the FMI ABI as the demo does (any SSP 1.0
+//! archive, or one FMU with its inputs held at their start values),
+//! initialises it and stops at the start time with the prompt `(hsdbg) `.
+//! Every FMU records itself (its `rerun_recording` parameter) to
+//! `DIR/debug-<unix time>.<component>.rrd`. With `--script`, the commands
+//! of the file run without a prompt, each echoed with its output; the exit
+//! status is non-zero when a command or an `expect` failed.
+
+mod command;
+mod session;
+
+use crate::host::{fmu_dir, Fmu, Param};
+use crate::master::Master;
+use crate::ssp;
+use session::{Flow, Session};
+use std::io::{BufRead, IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+struct Args {
+    system: Option<PathBuf>,
+    script: Option<PathBuf>,
+    out: PathBuf,
+    every: u64,
+}
+
+fn parse_args(args: &[String]) -> Result<Args, String> {
+    let mut a = Args {
+        system: None,
+        script: None,
+        out: PathBuf::from("."),
+        every: 100,
+    };
+    let mut it = args.iter();
+    while let Some(x) = it.next() {
+        let mut value = |flag: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{flag} needs a value"))
+        };
+        match x.as_str() {
+            "--script" => a.script = Some(PathBuf::from(value("--script")?)),
+            "--out" => a.out = PathBuf::from(value("--out")?),
+            "--checkpoint-every" => {
+                let v = value("--checkpoint-every")?;
+                a.every =
+                    v.parse().ok().filter(|&k| k > 0).ok_or_else(|| {
+                        format!("--checkpoint-every: '{v}' is not a positive count")
+                    })?;
+            }
+            f if f.starts_with("--") => return Err(format!("unknown option {f}")),
+            p if a.system.is_none() => a.system = Some(PathBuf::from(p)),
+            p => return Err(format!("one system only ('{p}' is a second one)")),
+        }
+    }
+    Ok(a)
+}
+
+/// The system to debug: an SSP archive, or a single FMU as a system of one
+/// component (named after its model) without connections.
+fn load_system(path: &Path) -> Result<(ssp::System, Vec<Fmu>), String> {
+    if path.extension().is_some_and(|e| e == "fmu") {
+        let stem = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("fmu")
+            .to_string();
+        let fmu = Fmu::load_path(path, &stem).map_err(|e| format!("{}: {e}", path.display()))?;
+        let name = fmu.md.model_name.clone();
+        let sys = ssp::System {
+            components: vec![ssp::Component {
+                name,
+                fmu: path.to_path_buf(),
+                model: stem,
+                params: Vec::new(),
+                connectors: Vec::new(),
+            }],
+            connections: Vec::new(),
+            start: 0.0,
+            stop: fmu.md.default_stop.unwrap_or(10.0),
+            step: Some(fmu.md.default_step.unwrap_or(1e-3)),
+        };
+        return Ok((sys, vec![fmu]));
+    }
+    ssp::load_with_fmus(path)
+}
+
+pub fn main(args: &[String]) -> ExitCode {
+    match run(args) {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::FAILURE,
+        Err(e) => {
+            eprintln!("viewer debug: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Ok(all commands succeeded).
+fn run(args: &[String]) -> Result<bool, String> {
+    let a = parse_args(args)?;
+    let path = match &a.system {
+        Some(p) => p.clone(),
+        None => {
+            crate::host::ensure_fmus()?;
+            fmu_dir().join("NCAxis.ssp")
+        }
+    };
+    if !path.exists() {
+        return Err(format!("{}: no such SSP archive or FMU", path.display()));
+    }
+    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    let (sys, fmus) = load_system(&path)?;
+    let stamp = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    let mut recordings = Vec::new();
+    let m = Master::start(&sys, &fmus, |name| {
+        let ci = sys.components.iter().position(|c| c.name == name);
+        let records = ci.is_some_and(|ci| fmus[ci].md.variable("rerun_recording").is_some());
+        if !records {
+            return Vec::new();
+        }
+        let file = a.out.join(format!("debug-{stamp}.{name}.rrd"));
+        recordings.push(file.clone());
+        vec![(
+            "rerun_recording".to_string(),
+            Param::Str(file.to_string_lossy().into_owned()),
+        )]
+    })?;
+    let mut s = Session::new(m, &fmus)?;
+    s.auto_every = a.every;
+    println!(
+        "{}: {} at t = {} s (stop {} s, step {} s); `help` lists the commands",
+        path.display(),
+        sys.components
+            .iter()
+            .zip(&fmus)
+            .map(|(c, f)| format!("{} ({})", c.name, f.md.model_name))
+            .collect::<Vec<_>>()
+            .join(", "),
+        sys.start,
+        sys.stop,
+        sys.step.unwrap_or(1e-3)
+    );
+    let ok = match &a.script {
+        Some(f) => source(&mut s, f, 0)?,
+        None => interactive(&mut s),
+    };
+    s.finish()?;
+    for r in &recordings {
+        println!("recorded {}", r.display());
+    }
+    Ok(ok)
+}
+
+/// Run one line; prints its output (and "error: …"). Ok(false) on failure.
+fn line(s: &mut Session, text: &str, depth: usize) -> Result<bool, String> {
+    let mut out = String::new();
+    let r = command::parse(text).and_then(|c| match c {
+        None => Ok(Flow::Done),
+        Some(c) => s.execute(c, &mut out),
+    });
+    print!("{out}");
+    match r {
+        Ok(Flow::Done) => Ok(true),
+        Ok(Flow::Source(f)) => source(s, Path::new(&f), depth + 1),
+        Err(e) => {
+            println!("error: {e}");
+            Ok(false)
+        }
+    }
+}
+
+/// The commands of `file`, echoed; Ok(all succeeded).
+fn source(s: &mut Session, file: &Path, depth: usize) -> Result<bool, String> {
+    if depth > 8 {
+        return Err(format!("{}: sourced files nest too deep", file.display()));
+    }
+    let text = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    let mut ok = true;
+    for l in text.lines() {
+        if l.trim().is_empty() {
+            continue;
+        }
+        println!("(hsdbg) {l}");
+        ok &= line(s, l, depth)?;
+        if s.quit {
+            break;
+        }
+    }
+    Ok(ok)
+}
+
+/// The prompt on standard input until `quit` or end of input.
+fn interactive(s: &mut Session) -> bool {
+    let tty = std::io::stdin().is_terminal();
+    let mut ok = true;
+    let stdin = std::io::stdin();
+    let mut lines = stdin.lock().lines();
+    loop {
+        if tty {
+            print!("(hsdbg) ");
+            let _ = std::io::stdout().flush();
+        }
+        let Some(Ok(l)) = lines.next() else { break };
+        if !tty {
+            println!("(hsdbg) {l}");
+        }
+        match line(s, &l, 0) {
+            Ok(r) => ok &= r,
+            Err(e) => {
+                println!("error: {e}");
+                ok = false;
+            }
+        }
+        if s.quit {
+            break;
+        }
+    }
+    ok
+}
