@@ -178,3 +178,57 @@ print ServoValve.y_spool ServoValve.Q_A
     assert got["ServoValve.y_spool"] == pytest.approx(ref[0], rel=1e-12)
     assert got["ServoValve.Q_A"] == pytest.approx(ref[1], rel=1e-12)
     assert ref[0] > 0 and ref[1] > 0
+
+
+def test_break_on_an_event_stops_in_the_step_that_logged_it(tmp_path):
+    r = debug(tmp_path, """
+break on slip valve
+continue
+continue
+disable 1
+break on stick
+continue
+info breakpoints
+""")
+    assert r.returncode == 0, r.stdout + r.stderr
+    b = blocks(r.stdout)
+    for cmd, lines in (b[1], b[2]):
+        m = re.match(r"Breakpoint 1: slip in valve: t = (\S+) s: spool breaks away and slides", lines[0])
+        assert m, lines
+        k = step_of(lines)
+        # the message's own time lies in the step the session stopped after
+        assert (k - 1) * H < float(m.group(1)) <= k * H + 1e-12, lines
+    assert step_of(b[2][1]) > step_of(b[1][1])
+    # the disabled slip breakpoint stays silent; the spool sticks again next
+    assert b[5][1][0].startswith("Breakpoint 2: stick in valve:"), b[5][1]
+    assert "sticks (friction holds it" in b[5][1][0]
+    assert "1   disabled on slip in valve (hit 2 times)" in b[6][1]
+
+
+def test_a_saved_state_continues_bit_for_bit_in_a_new_process(tmp_path):
+    state = tmp_path / "moment.hsstate"
+    a = debug(tmp_path, f"""
+step 2500
+force valve.i_diff 4 mA
+step 10
+save-state {state}
+step 200
+print axis.x_table valve.y_spool guide.H_film
+""")
+    assert a.returncode == 0, a.stdout + a.stderr
+    b = debug(tmp_path, f"""
+load-state {state}
+step 200
+print axis.x_table valve.y_spool guide.H_film
+load-state {tmp_path / "nothing.hsstate"}
+""")
+    assert b.returncode == 1
+    ba = blocks(a.stdout)
+    bb = blocks(b.stdout)
+    assert step_of(bb[0][1]) == 2510
+    assert values(ba[5][1]) == values(bb[2][1]) and len(values(bb[2][1])) == 3
+    assert "nothing.hsstate" in bb[3][1][0]
+    # a state of another FMU is refused, naming it
+    c = debug(tmp_path, f"load-state {state}\n", str(fmu_file("ServoValve")))
+    assert c.returncode == 1 and "saved from system NCAxis.ssp" in c.stdout, c.stdout
+    assert not list(tmp_path.glob("*.partial"))

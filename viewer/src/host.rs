@@ -308,6 +308,19 @@ pub struct Checkpoint {
     h: f64,
 }
 
+impl Checkpoint {
+    /// A checkpoint of an instance stepped `steps` times by `h` from `t0`
+    /// (what a state file stores: the FMU's bytes and the master's clock).
+    pub fn from_parts(state: Vec<u8>, t0: f64, steps: u64, h: f64) -> Self {
+        Checkpoint {
+            state,
+            t0,
+            steps,
+            h,
+        }
+    }
+}
+
 /// A running co-simulation instance.
 pub struct Instance<'a> {
     fmu: &'a Fmu,
@@ -330,6 +343,23 @@ impl Instance<'_> {
     pub fn set_vr(&mut self, vr: u32, value: f64) -> Result<(), String> {
         self.inst.set_real(&[vr], &[value])?;
         Ok(())
+    }
+
+    /// Ask the FMU for its `logEvents` messages (when it declares the category).
+    pub fn log_events(&mut self) -> Result<(), String> {
+        if self.fmu.md.log_categories.iter().any(|c| c == "logEvents") {
+            self.inst.set_debug_logging(true, &["logEvents"])?;
+        }
+        Ok(())
+    }
+
+    /// The event messages the FMU logged since the last call: their texts.
+    pub fn events(&mut self) -> Vec<String> {
+        self.inst
+            .take_events()
+            .into_iter()
+            .map(|m| m.text)
+            .collect()
     }
 
     /// The current value of `v` (any type), through the getter of its type.

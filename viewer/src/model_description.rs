@@ -50,6 +50,8 @@ pub struct ModelDescription {
     pub can_serialize_fmu_state: bool,
     /// `DefaultExperiment` stop time and step size, when given.
     pub default_stop: Option<f64>,
+    /// `LogCategories/Category/@name`.
+    pub log_categories: Vec<String>,
     pub default_step: Option<f64>,
     pub variables: Vec<Variable>,
     /// `<UnitDefinitions>`: unit name → its display units.
@@ -170,6 +172,12 @@ impl ModelDescription {
             model_identifier: need(cs, "modelIdentifier")?,
             can_get_and_set_fmu_state: attr_bool(cs, "canGetAndSetFMUstate"),
             can_serialize_fmu_state: attr_bool(cs, "canSerializeFMUstate"),
+            log_categories: root
+                .children()
+                .filter(|n| n.has_tag_name("LogCategories"))
+                .flat_map(|l| l.children().filter(|n| n.has_tag_name("Category")))
+                .filter_map(|c| c.attribute("name").map(str::to_string))
+                .collect(),
             default_stop: experiment.and_then(|x| x.attribute("stopTime")?.parse().ok()),
             default_step: experiment.and_then(|x| x.attribute("stepSize")?.parse().ok()),
             variables,

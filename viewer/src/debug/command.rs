@@ -38,6 +38,25 @@ pub struct Condition {
     pub unit: Option<String>,
 }
 
+/// The physical events `break on` knows: (name, what its FMU log message
+/// says when it starts). The FMUs log them under `logEvents`.
+pub const EVENTS: &[(&str, &[&str])] = &[
+    ("end-stop", &["at its end stop", "stop (x ="]),
+    ("touchdown", &["touches a nozzle"]),
+    ("cavitation", &["(cavitation"]),
+    ("stick", &["sticks"]),
+    ("slip", &["breaks away and slides"]),
+    ("saturation", &["saturated"]),
+];
+
+/// The event a log message reports the start of, if any.
+pub fn event_of(message: &str) -> Option<&'static str> {
+    EVENTS
+        .iter()
+        .find(|(_, says)| says.iter().any(|s| message.contains(s)))
+        .map(|(n, _)| *n)
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
     Step(u64),
@@ -45,6 +64,8 @@ pub enum Command {
     Run,
     BreakWhen(Condition),
     BreakAt(f64),
+    /// An event name of [`EVENTS`], optionally of one component.
+    BreakOn(&'static str, Option<String>),
     InfoBreakpoints,
     Delete(usize),
     Enable(usize, bool),
@@ -61,6 +82,8 @@ pub enum Command {
     ReverseStep(u64),
     ReverseContinue,
     Expect(Condition),
+    SaveState(String),
+    LoadState(String),
     Source(String),
     Help(Option<String>),
     Quit,
@@ -71,7 +94,7 @@ pub const HELP: &[(&str, &str, &str)] = &[
     ("step", "step [N] — N communication steps (default 1)", "step 100"),
     ("continue", "continue [until T] — run to the next breakpoint, the time T [s] or the stop time", "continue until 3.1"),
     ("run", "run — restart from the start time, keeping the breakpoints", "run"),
-    ("break", "break when C.V OP VALUE [unit] | break at T — stop where the condition starts to hold (OP: < <= > >=)", "break when axis.following_error > 400 um"),
+    ("break", "break when C.V OP VALUE [unit] | break at T | break on EVENT [COMPONENT] — stop where the condition starts to hold (OP: < <= > >=) or an event is logged (end-stop, touchdown, cavitation, stick, slip, saturation)", "break when axis.following_error > 400 um"),
     ("info", "info breakpoints | info checkpoints | info COMPONENT — list them; every variable of a component with its value", "info valve"),
     ("delete", "delete N — remove breakpoint N", "delete 1"),
     ("enable", "enable N — switch breakpoint N on", "enable 1"),
@@ -86,6 +109,8 @@ pub const HELP: &[(&str, &str, &str)] = &[
     ("restore", "restore NAME — go back to a checkpoint", "restore before-cut"),
     ("reverse-step", "reverse-step [N] — N steps back, replayed from the automatic checkpoints", "reverse-step 10"),
     ("reverse-continue", "reverse-continue — back to the previous breakpoint hit", "reverse-continue"),
+    ("save-state", "save-state FILE — every FMU's serialised state and the time, to reproduce elsewhere", "save-state moment.hsstate"),
+    ("load-state", "load-state FILE — continue from a saved state (same system and FMUs)", "load-state moment.hsstate"),
     ("expect", "expect C.V OP VALUE [unit] — fail the script unless it holds now", "expect axis.x_table > 299 mm"),
     ("source", "source FILE — run the commands of a file", "source session.hsdbg"),
     ("help", "help [COMMAND] — this list, or one command", "help break"),
@@ -158,7 +183,21 @@ pub fn parse(line: &str) -> Result<Option<Command>, String> {
         "break" | "b" => match rest.first() {
             Some(&"when") => Command::BreakWhen(condition(&rest[1..], "break when")?),
             Some(&"at") if rest.len() == 2 => Command::BreakAt(number(rest[1], "break at")?),
-            _ => return Err("usage: break when C.V OP VALUE [unit] | break at T".into()),
+            Some(&"on") if (2..=3).contains(&rest.len()) => {
+                let names: Vec<&str> = EVENTS.iter().map(|(n, _)| *n).collect();
+                let e = names.iter().find(|n| **n == rest[1]).ok_or_else(|| {
+                    format!(
+                        "no event '{}'; the events are {}",
+                        rest[1],
+                        names.join(", ")
+                    )
+                })?;
+                Command::BreakOn(e, rest.get(2).map(|c| c.to_string()))
+            }
+            _ => return Err(
+                "usage: break when C.V OP VALUE [unit] | break at T | break on EVENT [COMPONENT]"
+                    .into(),
+            ),
         },
         "info" | "i" => match rest {
             ["breakpoints" | "break" | "b"] => Command::InfoBreakpoints,
@@ -210,6 +249,14 @@ pub fn parse(line: &str) -> Result<Option<Command>, String> {
         "reverse-step" | "rs" => Command::ReverseStep(count(rest.first(), "reverse-step")?),
         "reverse-continue" | "rc" => Command::ReverseContinue,
         "expect" => Command::Expect(condition(rest, "expect")?),
+        "save-state" => {
+            need(1, "save-state FILE")?;
+            Command::SaveState(rest.join(" "))
+        }
+        "load-state" => {
+            need(1, "load-state FILE")?;
+            Command::LoadState(rest.join(" "))
+        }
         "source" => {
             need(1, "source FILE")?;
             Command::Source(rest.join(" "))
@@ -302,6 +349,30 @@ mod tests {
             let c = parse(example).unwrap_or_else(|e| panic!("{example}: {e}"));
             assert!(c.is_some(), "{example}");
         }
+    }
+
+    #[test]
+    fn events_are_named_from_the_fmus_messages() {
+        assert_eq!(
+            event_of("t = 0.1 s: spool breaks away and slides"),
+            Some("slip")
+        );
+        assert_eq!(
+            event_of("t = 0.1 s: table at the positive stop (x = 1 mm)"),
+            Some("end-stop")
+        );
+        assert_eq!(
+            event_of("t = 0.1 s: table left the positive stop (x = 1 mm)"),
+            None
+        );
+        assert_eq!(event_of("t = 0.1 s: cavitation ended"), None);
+        assert_eq!(
+            parse("break on slip valve").unwrap(),
+            Some(Command::BreakOn("slip", Some("valve".into())))
+        );
+        assert!(parse("break on wobble")
+            .unwrap_err()
+            .contains("the events are end-stop"));
     }
 
     #[test]

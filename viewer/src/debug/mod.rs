@@ -11,6 +11,7 @@
 
 mod command;
 mod session;
+mod state_file;
 
 use crate::host::{fmu_dir, Fmu, Param};
 use crate::master::Master;
@@ -133,6 +134,10 @@ fn run(args: &[String]) -> Result<bool, String> {
     })?;
     let mut s = Session::new(m, &fmus)?;
     s.auto_every = a.every;
+    s.system = path.file_name().map_or_else(
+        || path.display().to_string(),
+        |f| f.to_string_lossy().into_owned(),
+    );
     println!(
         "{}: {} at t = {} s (stop {} s, step {} s); `help` lists the commands",
         path.display(),

@@ -3,12 +3,14 @@
 //! commands that act on them. Every command writes what it has to say into
 //! a string and returns an error text when it fails; the session goes on.
 
-use super::command::{closest, Command, Condition, HELP};
+use super::command::{closest, event_of, Command, Condition, HELP};
+use super::state_file;
 use crate::host::{Fmu, Value};
 use crate::master::{Master, SystemCheckpoint};
 use crate::model_description::{VarType, Variable};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+use std::path::Path;
 
 /// A resolved `component.variable`.
 #[derive(Clone)]
@@ -19,6 +21,10 @@ struct Target {
 }
 
 enum Kind {
+    On {
+        event: &'static str,
+        ci: Option<usize>,
+    },
     When {
         t: Box<Target>,
         cond: Condition,
@@ -49,6 +55,8 @@ pub struct Session<'f> {
     /// Step counts of breakpoint hits, for reverse-continue.
     hit_steps: Vec<u64>,
     pub quit: bool,
+    /// Names the system in state files (the SSP's or FMU's file name).
+    pub system: String,
 }
 
 /// A time for people: nine decimals at most, no float noise (3.01, not
@@ -66,6 +74,9 @@ pub enum Flow {
 
 impl<'f> Session<'f> {
     pub fn new(mut m: Master<'f>, fmus: &'f [Fmu]) -> Result<Session<'f>, String> {
+        for inst in &mut m.insts {
+            inst.log_events()?;
+        }
         let initial = m.save()?;
         let mut auto = BTreeMap::new();
         auto.insert(0, initial);
@@ -80,6 +91,7 @@ impl<'f> Session<'f> {
             auto_every: 100,
             hit_steps: Vec::new(),
             quit: false,
+            system: String::new(),
         })
     }
 
@@ -187,11 +199,24 @@ impl<'f> Session<'f> {
     fn check_breaks(&mut self, prev_t: f64) -> Result<Vec<String>, String> {
         let t_now = self.m.t();
         let mut hits = Vec::new();
+        let events: Vec<Vec<String>> = self.m.insts.iter_mut().map(|i| i.events()).collect();
         for i in 0..self.breaks.len() {
             if !self.breaks[i].enabled {
                 continue;
             }
             match &self.breaks[i].kind {
+                Kind::On { event, ci } => {
+                    let (event, only) = (*event, *ci);
+                    for (c, list) in events.iter().enumerate() {
+                        if only.is_some_and(|o| o != c) {
+                            continue;
+                        }
+                        if let Some(m) = list.iter().find(|m| event_of(m) == Some(event)) {
+                            hits.push((i, format!("{event} in {}: {m}", self.m.names[c])));
+                            break;
+                        }
+                    }
+                }
                 Kind::At(t) => {
                     let t = *t;
                     if prev_t < t - 1e-12 && t_now >= t - 1e-12 {
@@ -371,6 +396,23 @@ impl<'f> Session<'f> {
                     hits: 0,
                 });
             }
+            Command::BreakOn(event, comp) => {
+                let ci = comp.as_deref().map(|c| self.component(c)).transpose()?;
+                let id = self.next_break;
+                self.next_break += 1;
+                let _ = writeln!(
+                    out,
+                    "Breakpoint {id}: on {event}{}",
+                    comp.map(|c| format!(" in {c}")).unwrap_or_default()
+                );
+                self.breaks.push(Breakpoint {
+                    id,
+                    kind: Kind::On { event, ci },
+                    enabled: true,
+                    prev: None,
+                    hits: 0,
+                });
+            }
             Command::InfoBreakpoints => {
                 if self.breaks.is_empty() {
                     let _ = writeln!(out, "no breakpoints");
@@ -385,6 +427,11 @@ impl<'f> Session<'f> {
                             cond.unit.as_deref().unwrap_or("")
                         ),
                         Kind::At(t) => format!("at t = {t} s"),
+                        Kind::On { event, ci } => format!(
+                            "on {event}{}",
+                            ci.map(|c| format!(" in {}", self.m.names[c]))
+                                .unwrap_or_default()
+                        ),
                     };
                     let _ = writeln!(
                         out,
@@ -578,6 +625,21 @@ impl<'f> Session<'f> {
                 }
                 let _ = writeln!(out, "ok: {shown}");
             }
+            Command::SaveState(f) => {
+                let cp = self.m.save()?;
+                state_file::write(Path::new(&f), &self.header(), &cp)?;
+                let _ = writeln!(out, "saved the state at t = {} s to {f}", secs(self.m.t()));
+            }
+            Command::LoadState(f) => {
+                let cp = state_file::read(Path::new(&f), &self.header())?;
+                self.m.restore(&cp)?;
+                // its past is not this session's: only the start stays
+                self.auto.retain(|&k, _| k == 0);
+                self.hit_steps.clear();
+                self.diverged();
+                let _ = writeln!(out, "loaded {f}");
+                self.stopped(out)?;
+            }
             Command::Source(f) => return Ok(Flow::Source(f)),
             Command::Help(None) => {
                 for (_, synopsis, _) in HELP {
@@ -594,6 +656,21 @@ impl<'f> Session<'f> {
             Command::Quit => self.quit = true,
         }
         Ok(Flow::Done)
+    }
+
+    fn header(&self) -> state_file::Header {
+        state_file::Header {
+            system: self.system.clone(),
+            components: self
+                .m
+                .names
+                .iter()
+                .zip(self.fmus)
+                .map(|(n, f)| (n.clone(), f.md.guid.clone()))
+                .collect(),
+            start: self.m.start,
+            h: self.m.h,
+        }
     }
 
     fn parse_value(&self, t: &Target, text: &str, unit: Option<&str>) -> Result<Value, String> {

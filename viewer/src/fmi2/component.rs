@@ -70,11 +70,11 @@ impl<'a> Component<'a> {
     fn check(&self, status: fmi2Status, what: impl FnOnce() -> String) -> Result<Status, String> {
         match status {
             FMI2_OK => {
-                self.sink.take();
+                self.sink.settle();
                 Ok(Status::Ok)
             }
             FMI2_WARNING => {
-                self.sink.take();
+                self.sink.settle();
                 Ok(Status::Warning)
             }
             s => Err(format!(
@@ -84,6 +84,25 @@ impl<'a> Component<'a> {
                 said(&self.sink)
             )),
         }
+    }
+
+    /// `fmi2SetDebugLogging(on, categories)`.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<Status, String> {
+        let owned = categories
+            .iter()
+            .map(|c| cstring(c, "log category"))
+            .collect::<Result<Vec<_>, _>>()?;
+        let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: c is live; ptrs holds ptrs.len() valid strings for the call
+        let s = unsafe {
+            (self.lib.api.set_debug_logging)(self.c, i32::from(on), ptrs.len(), ptrs.as_ptr())
+        };
+        self.check(s, || format!("fmi2SetDebugLogging({on}, {categories:?})"))
+    }
+
+    /// The `logEvents` messages since the last call.
+    pub fn take_events(&self) -> Vec<super::LogMessage> {
+        self.sink.take_events()
     }
 
     pub fn setup_experiment(

@@ -20,6 +20,7 @@ mod library;
 mod tests;
 
 pub use component::Component;
+
 pub use library::Library;
 
 use std::ffi::{c_char, c_int, c_void, CStr};
@@ -41,6 +42,8 @@ pub struct LogSink {
     pub label: String,
     pub echo: bool,
     messages: Mutex<Vec<LogMessage>>,
+    /// `logEvents` messages of calls that succeeded, until the host takes them.
+    events: Mutex<Vec<LogMessage>>,
 }
 
 impl LogSink {
@@ -49,6 +52,29 @@ impl LogSink {
             label: label.to_string(),
             echo,
             messages: Mutex::new(Vec::new()),
+            events: Mutex::new(Vec::new()),
+        }
+    }
+
+    /// After a call that succeeded: its messages are done with, but the
+    /// physical events among them wait for [`LogSink::take_events`].
+    pub fn settle(&self) {
+        let done = self.take();
+        let mut ev = match self.events.lock() {
+            Ok(e) => e,
+            Err(p) => p.into_inner(),
+        };
+        ev.extend(done.into_iter().filter(|m| m.category == "logEvents"));
+        let n = ev.len();
+        if n > 4096 {
+            ev.drain(..n - 4096);
+        }
+    }
+
+    pub fn take_events(&self) -> Vec<LogMessage> {
+        match self.events.lock() {
+            Ok(mut m) => std::mem::take(&mut *m),
+            Err(p) => std::mem::take(&mut *p.into_inner()),
         }
     }
 
@@ -61,7 +87,8 @@ impl LogSink {
     }
 
     fn push(&self, m: LogMessage) {
-        if self.echo && m.status != FMI2_OK {
+        // physical events are for the host to show, not warnings to print
+        if self.echo && m.status != FMI2_OK && m.category != "logEvents" {
             eprintln!(
                 "[{} {} {}] {}",
                 self.label,
