@@ -49,8 +49,12 @@ pub const EVENTS: &[(&str, &[&str])] = &[
     ("saturation", &["saturated"]),
 ];
 
-/// The event a log message reports the start of, if any.
+/// The event a log message reports the start of, if any (the messages of
+/// an event's end — "left the … stop", "cavitation ended" — are none).
 pub fn event_of(message: &str) -> Option<&'static str> {
+    if [" left ", "ended", "again"].iter().any(|e| message.contains(e)) {
+        return None;
+    }
     EVENTS
         .iter()
         .find(|(_, says)| says.iter().any(|s| message.contains(s)))
