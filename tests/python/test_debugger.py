@@ -232,3 +232,48 @@ load-state {tmp_path / "nothing.hsstate"}
     c = debug(tmp_path, f"load-state {state}\n", str(fmu_file("ServoValve")))
     assert c.returncode == 1 and "saved from system NCAxis.ssp" in c.stdout, c.stdout
     assert not list(tmp_path.glob("*.partial"))
+
+
+def test_a_branch_is_recorded_beside_the_original(tmp_path):
+    from recording_util import read, series, verify
+
+    r = debug(tmp_path, """
+break at 2.9
+continue
+checkpoint before-cut
+continue until 4
+restore before-cut
+branch stiff
+set axis.K_v 40
+continue until 4
+info branches
+""")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "* stiff            from t = 2.9 s" in r.stdout
+    files = sorted(tmp_path.glob("debug-*.rrd"))
+    assert [f.name.split(".")[1] for f in files] == ["axis", "debug", "guide", "valve"]
+    for f in files:
+        code, text = verify(f)
+        assert code == 0, (f, text)
+    df = read(next(f for f in files if ".debug." in f.name))
+    t_main, x_main = series(df, "/axis/x_table/main")
+    t_b, x_b = series(df, "/axis/x_table/stiff")
+    main = dict(zip(np.round(t_main, 9), x_main))
+    # the branch starts where it leaves the original, and both reach 4 s
+    assert t_b[0] == pytest.approx(2.9) and t_main[-1] == pytest.approx(4.0) and t_b[-1] == pytest.approx(4.0)
+    assert x_b[0] == main[2.9]
+    # a stiffer position loop after the cut: the table is held closer to the target
+    after = [(x, main[round(t, 9)]) for t, x in zip(t_b, x_b) if t > 3.5]
+    assert all(xb != xm for xb, xm in after)
+    assert x_b[-1] > main[4.0]
+    # the session's log and marks: every entry in order on the debug_entry
+    # timeline (several share a sim_time)
+    from rerun.experimental import RrdReader
+
+    f = next(f for f in files if ".debug." in f.name)
+    entries = RrdReader(str(f)).stream().collect().reader(index="debug_entry").to_pandas()
+    log = [str(x[0]) for x in entries["/debug/log:TextLog:text"].dropna()]
+    assert log[0].startswith("(hsdbg) break at 2.9") and len(log) == 9
+    assert any(x.startswith("(hsdbg) branch stiff\non branch stiff from main at t = 2.9 s") for x in log)
+    marks = " ".join(str(x[0]) for x in entries["/debug/marks:TextLog:text"].dropna())
+    assert "Breakpoint 1" in marks and "checkpoint before-cut" in marks and "branch stiff from main" in marks

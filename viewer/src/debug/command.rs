@@ -52,7 +52,10 @@ pub const EVENTS: &[(&str, &[&str])] = &[
 /// The event a log message reports the start of, if any (the messages of
 /// an event's end — "left the … stop", "cavitation ended" — are none).
 pub fn event_of(message: &str) -> Option<&'static str> {
-    if [" left ", "ended", "again"].iter().any(|e| message.contains(e)) {
+    if [" left ", "ended", "again"]
+        .iter()
+        .any(|e| message.contains(e))
+    {
         return None;
     }
     EVENTS
@@ -86,6 +89,9 @@ pub enum Command {
     ReverseStep(u64),
     ReverseContinue,
     Expect(Condition),
+    Branch(String),
+    InfoBranches,
+    Switch(String),
     SaveState(String),
     LoadState(String),
     Source(String),
@@ -99,7 +105,7 @@ pub const HELP: &[(&str, &str, &str)] = &[
     ("continue", "continue [until T] — run to the next breakpoint, the time T [s] or the stop time", "continue until 3.1"),
     ("run", "run — restart from the start time, keeping the breakpoints", "run"),
     ("break", "break when C.V OP VALUE [unit] | break at T | break on EVENT [COMPONENT] — stop where the condition starts to hold (OP: < <= > >=) or an event is logged (end-stop, touchdown, cavitation, stick, slip, saturation)", "break when axis.following_error > 400 um"),
-    ("info", "info breakpoints | info checkpoints | info COMPONENT — list them; every variable of a component with its value", "info valve"),
+    ("info", "info breakpoints | info checkpoints | info branches | info COMPONENT — list them; every variable of a component with its value", "info valve"),
     ("delete", "delete N — remove breakpoint N", "delete 1"),
     ("enable", "enable N — switch breakpoint N on", "enable 1"),
     ("disable", "disable N — switch breakpoint N off", "disable 1"),
@@ -113,6 +119,8 @@ pub const HELP: &[(&str, &str, &str)] = &[
     ("restore", "restore NAME — go back to a checkpoint", "restore before-cut"),
     ("reverse-step", "reverse-step [N] — N steps back, replayed from the automatic checkpoints", "reverse-step 10"),
     ("reverse-continue", "reverse-continue — back to the previous breakpoint hit", "reverse-continue"),
+    ("branch", "branch NAME — continue from here on a new branch, recorded beside the others", "branch no-dither"),
+    ("switch", "switch NAME — go to where branch NAME was left", "switch main"),
     ("save-state", "save-state FILE — every FMU's serialised state and the time, to reproduce elsewhere", "save-state moment.hsstate"),
     ("load-state", "load-state FILE — continue from a saved state (same system and FMUs)", "load-state moment.hsstate"),
     ("expect", "expect C.V OP VALUE [unit] — fail the script unless it holds now", "expect axis.x_table > 299 mm"),
@@ -203,12 +211,18 @@ pub fn parse(line: &str) -> Result<Option<Command>, String> {
                     .into(),
             ),
         },
-        "info" | "i" => match rest {
-            ["breakpoints" | "break" | "b"] => Command::InfoBreakpoints,
-            ["checkpoints"] => Command::InfoCheckpoints,
-            [c] => Command::InfoComponent(c.to_string()),
-            _ => return Err("usage: info breakpoints | info checkpoints | info COMPONENT".into()),
-        },
+        "info" | "i" => {
+            match rest {
+                ["breakpoints" | "break" | "b"] => Command::InfoBreakpoints,
+                ["checkpoints"] => Command::InfoCheckpoints,
+                ["branches"] => Command::InfoBranches,
+                [c] => Command::InfoComponent(c.to_string()),
+                _ => return Err(
+                    "usage: info breakpoints | info checkpoints | info branches | info COMPONENT"
+                        .into(),
+                ),
+            }
+        }
         "delete" => Command::Delete(index(rest.first(), "delete")?),
         "enable" => Command::Enable(index(rest.first(), "enable")?, true),
         "disable" => Command::Enable(index(rest.first(), "disable")?, false),
@@ -253,6 +267,14 @@ pub fn parse(line: &str) -> Result<Option<Command>, String> {
         "reverse-step" | "rs" => Command::ReverseStep(count(rest.first(), "reverse-step")?),
         "reverse-continue" | "rc" => Command::ReverseContinue,
         "expect" => Command::Expect(condition(rest, "expect")?),
+        "branch" => {
+            need(1, "branch NAME")?;
+            Command::Branch(rest[0].to_string())
+        }
+        "switch" => {
+            need(1, "switch NAME")?;
+            Command::Switch(rest[0].to_string())
+        }
         "save-state" => {
             need(1, "save-state FILE")?;
             Command::SaveState(rest.join(" "))

@@ -10,11 +10,13 @@
 //! status is non-zero when a command or an `expect` failed.
 
 mod command;
+mod recording;
 mod session;
 mod state_file;
 
 use crate::host::{fmu_dir, Fmu, Param};
 use crate::master::Master;
+use crate::model_description::VarType;
 use crate::ssp;
 use session::{Flow, Session};
 use std::io::{BufRead, IsTerminal, Write};
@@ -151,11 +153,46 @@ fn run(args: &[String]) -> Result<bool, String> {
         sys.stop,
         sys.step.unwrap_or(1e-3)
     );
+    // the debugger's recording: the coupled outputs of every component
+    let probes: Vec<(usize, String, u32)> = sys
+        .connections
+        .iter()
+        .map(|c| c.from.clone())
+        .chain(sys.components.iter().enumerate().flat_map(|(ci, c)| {
+            c.connectors
+                .iter()
+                .filter(|(_, k)| k == "output")
+                .map(move |(n, _)| (ci, n.clone()))
+        }))
+        // a lone FMU: its Real outputs
+        .chain(
+            fmus.iter()
+                .take(usize::from(sys.connections.is_empty() && fmus.len() == 1))
+                .flat_map(|f| f.md.variables.iter())
+                .filter(|v| v.causality == "output" && v.ty == VarType::Real)
+                .map(|v| (0, v.name.clone())),
+        )
+        .fold(Vec::new(), |mut v: Vec<(usize, String)>, p| {
+            if !v.contains(&p) {
+                v.push(p);
+            }
+            v
+        })
+        .into_iter()
+        .map(|(ci, n)| {
+            let vr = fmus[ci].vr(&n)?;
+            Ok((ci, format!("{}.{n}", sys.components[ci].name), vr))
+        })
+        .collect::<Result<_, String>>()?;
+    let rec_path = a.out.join(format!("debug-{stamp}.debug.rrd"));
+    s.record_to(recording::DebugRecording::create(&rec_path, &probes)?)?;
     let ok = match &a.script {
         Some(f) => source(&mut s, f, 0)?,
         None => interactive(&mut s),
     };
-    s.finish()?;
+    if let Some(f) = s.finish()? {
+        recordings.push(f);
+    }
     for r in &recordings {
         println!("recorded {}", r.display());
     }
@@ -171,10 +208,14 @@ fn line(s: &mut Session, text: &str, depth: usize) -> Result<bool, String> {
     });
     print!("{out}");
     match r {
-        Ok(Flow::Done) => Ok(true),
+        Ok(Flow::Done) => {
+            s.log_command(text, &out, false)?;
+            Ok(true)
+        }
         Ok(Flow::Source(f)) => source(s, Path::new(&f), depth + 1),
         Err(e) => {
             println!("error: {e}");
+            s.log_command(text, &format!("{out}error: {e}"), true)?;
             Ok(false)
         }
     }

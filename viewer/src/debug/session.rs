@@ -4,13 +4,14 @@
 //! a string and returns an error text when it fails; the session goes on.
 
 use super::command::{closest, event_of, Command, Condition, HELP};
+use super::recording::DebugRecording;
 use super::state_file;
 use crate::host::{Fmu, Value};
 use crate::master::{Master, SystemCheckpoint};
 use crate::model_description::{VarType, Variable};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// A resolved `component.variable`.
 #[derive(Clone)]
@@ -57,6 +58,11 @@ pub struct Session<'f> {
     pub quit: bool,
     /// Names the system in state files (the SSP's or FMU's file name).
     pub system: String,
+    rec: Option<DebugRecording>,
+    /// The branch the run is on, and every branch: (name, step it left
+    /// from, its state when last left).
+    branch: String,
+    branches: Vec<(String, u64, Option<SystemCheckpoint>)>,
 }
 
 /// A time for people: nine decimals at most, no float noise (3.01, not
@@ -92,11 +98,39 @@ impl<'f> Session<'f> {
             hit_steps: Vec::new(),
             quit: false,
             system: String::new(),
+            rec: None,
+            branch: "main".into(),
+            branches: vec![("main".into(), 0, None)],
         })
     }
 
-    pub fn finish(self) -> Result<(), String> {
-        self.m.finish()
+    /// Record to `rec` from now on (the current point is its first sample).
+    pub fn record_to(&mut self, mut rec: DebugRecording) -> Result<(), String> {
+        rec.sample(&mut self.m, &self.branch)?;
+        self.rec = Some(rec);
+        Ok(())
+    }
+
+    /// Put a command and its output in the recording, and send what waits.
+    pub fn log_command(&mut self, line: &str, output: &str, failed: bool) -> Result<(), String> {
+        if let Some(r) = &mut self.rec {
+            r.command(self.m.t(), line, output, failed);
+            r.flush()?;
+        }
+        Ok(())
+    }
+
+    fn mark(&mut self, text: String) {
+        if let Some(r) = &mut self.rec {
+            r.mark(self.m.t(), text);
+        }
+    }
+
+    /// End: the FMUs terminate; returns the debugger recording's file.
+    pub fn finish(self) -> Result<Option<PathBuf>, String> {
+        let file = self.rec.map(|r| r.finish()).transpose()?;
+        self.m.finish()?;
+        Ok(file)
     }
 
     fn component(&self, name: &str) -> Result<usize, String> {
@@ -289,10 +323,16 @@ impl<'f> Session<'f> {
             }
             let prev_t = self.m.t();
             self.m.step()?;
+            if let Some(r) = &mut self.rec {
+                r.sample(&mut self.m, &self.branch)?;
+            }
             if breaks {
                 let hits = self.check_breaks(prev_t)?;
                 if !hits.is_empty() {
                     self.hit_steps.push(self.m.k);
+                    for h in &hits {
+                        self.mark(h.clone());
+                    }
                     return Ok(hits);
                 }
             }
@@ -559,6 +599,7 @@ impl<'f> Session<'f> {
                 let cp = self.m.save()?;
                 self.checkpoints.retain(|(n, _)| *n != name);
                 self.checkpoints.push((name.clone(), cp));
+                self.mark(format!("checkpoint {name}"));
                 let _ = writeln!(out, "checkpoint {name} at t = {} s", secs(self.m.t()));
             }
             Command::Restore(name) => {
@@ -624,6 +665,63 @@ impl<'f> Session<'f> {
                     ));
                 }
                 let _ = writeln!(out, "ok: {shown}");
+            }
+            Command::Branch(name) => {
+                if self.branches.iter().any(|b| b.0 == name) {
+                    return Err(format!(
+                        "a branch '{name}' exists (`switch {name}` goes there)"
+                    ));
+                }
+                let here = self.m.save()?;
+                let cur = self.branch.clone();
+                if let Some(b) = self.branches.iter_mut().find(|b| b.0 == cur) {
+                    b.2 = Some(here);
+                }
+                self.branches.push((name.clone(), self.m.k, None));
+                self.branch = name.clone();
+                self.mark(format!("branch {name} from {cur}"));
+                // the new branch's plots start where it leaves the old one
+                if let Some(r) = &mut self.rec {
+                    r.sample(&mut self.m, &self.branch)?;
+                }
+                let _ = writeln!(
+                    out,
+                    "on branch {name} from {cur} at t = {} s",
+                    secs(self.m.t())
+                );
+            }
+            Command::Switch(name) => {
+                let target = self
+                    .branches
+                    .iter()
+                    .find(|b| b.0 == name)
+                    .ok_or_else(|| format!("no branch '{name}' (see `info branches`)"))?;
+                let cp = target
+                    .2
+                    .clone()
+                    .ok_or_else(|| format!("already on branch {name}"))?;
+                let here = self.m.save()?;
+                let cur = self.branch.clone();
+                if let Some(b) = self.branches.iter_mut().find(|b| b.0 == cur) {
+                    b.2 = Some(here);
+                }
+                self.m.restore(&cp)?;
+                self.auto.retain(|&k, _| k == 0);
+                self.hit_steps.clear();
+                self.diverged();
+                self.branch = name.clone();
+                let _ = writeln!(out, "on branch {name}");
+                self.stopped(out)?;
+            }
+            Command::InfoBranches => {
+                for (n, k, _) in &self.branches {
+                    let _ = writeln!(
+                        out,
+                        "{} {n:<16} from t = {} s",
+                        if *n == self.branch { "*" } else { " " },
+                        secs(self.m.start + *k as f64 * self.m.h)
+                    );
+                }
             }
             Command::SaveState(f) => {
                 let cp = self.m.save()?;

@@ -1,0 +1,155 @@
+//! The debugger's own recording, `DIR/debug-<time>.debug.rrd` beside the
+//! FMUs' ones: every command with its output (`/debug/log`), breakpoint
+//! hits, checkpoints and branches (`/debug/marks`) on the `sim_time`
+//! timeline, and the coupled variables of each branch under
+//! `/<component>/<variable>/<branch>`, so one plot per variable overlays the
+//! original and the what-if runs. Rows are buffered and sent as columns
+//! when the session stops at the prompt.
+
+use crate::master::Master;
+use rerun::blueprint::{Blueprint, Grid, TextLogView, TimePanel, TimeSeriesView, Vertical};
+use rerun::{RecordingStream, RecordingStreamBuilder, Scalars, TextLog, TimeColumn};
+use std::path::{Path, PathBuf};
+
+const TIMELINE: &str = "sim_time";
+const ENTRY: &str = "debug_entry";
+
+/// A variable sampled after every step: (component, value reference, entity).
+struct Probe {
+    ci: usize,
+    vr: u32,
+    entity: String,
+}
+
+pub struct DebugRecording {
+    rec: RecordingStream,
+    pub path: PathBuf,
+    probes: Vec<Probe>,
+    /// Buffered samples: (branch, t, one value per probe).
+    rows: Vec<(String, f64, Vec<f64>)>,
+    /// Buffered text: (entity, t, level, text, entry number).
+    texts: Vec<(&'static str, f64, &'static str, String, i64)>,
+    /// Text entries so far: the `debug_entry` timeline, on which every
+    /// command, hit and mark has its own place (several share a sim_time).
+    entries: i64,
+}
+
+fn err(e: impl std::fmt::Display) -> String {
+    format!("debugger recording: {e}")
+}
+
+impl DebugRecording {
+    /// Record the variables `probes` ((component index, name, value
+    /// reference) of the system's coupled outputs) to `path`.
+    pub fn create(path: &Path, probes: &[(usize, String, u32)]) -> Result<Self, String> {
+        let views: Vec<_> = probes
+            .iter()
+            .map(|(_, name, _)| {
+                TimeSeriesView::new(name.as_str())
+                    .with_origin(format!("/{}", name.replace('.', "/")))
+                    .into()
+            })
+            .collect();
+        let bp = Blueprint::new(Vertical::new([
+            Grid::new(views).with_grid_columns(3).into(),
+            TextLogView::new("session").with_origin("/debug").into(),
+        ]))
+        .with_time_panel(TimePanel::new().with_timeline(TIMELINE));
+        let rec = RecordingStreamBuilder::new("hydroservo-debug")
+            .recording_name("debugger")
+            .with_blueprint(bp)
+            .save(path)
+            .map_err(err)?;
+        rec.set_log_time_enabled(false);
+        Ok(DebugRecording {
+            rec,
+            path: path.to_path_buf(),
+            probes: probes
+                .iter()
+                .map(|(ci, name, vr)| Probe {
+                    ci: *ci,
+                    vr: *vr,
+                    entity: format!("/{}", name.replace('.', "/")),
+                })
+                .collect(),
+            rows: Vec::new(),
+            texts: Vec::new(),
+            entries: 0,
+        })
+    }
+
+    /// Sample the probes at the master's current point, on `branch`.
+    pub fn sample(&mut self, m: &mut Master, branch: &str) -> Result<(), String> {
+        let mut values = Vec::with_capacity(self.probes.len());
+        for p in &self.probes {
+            values.push(m.insts[p.ci].get_vr(p.vr)?);
+        }
+        self.rows.push((branch.to_string(), m.t(), values));
+        Ok(())
+    }
+
+    /// A command and what it printed.
+    pub fn command(&mut self, t: f64, line: &str, output: &str, failed: bool) {
+        let text = if output.trim().is_empty() {
+            format!("(hsdbg) {line}")
+        } else {
+            format!("(hsdbg) {line}\n{}", output.trim_end())
+        };
+        let level = if failed { "ERROR" } else { "INFO" };
+        self.push_text("/debug/log", t, level, text);
+    }
+
+    /// A breakpoint hit, checkpoint or branch.
+    pub fn mark(&mut self, t: f64, text: String) {
+        self.push_text("/debug/marks", t, "WARN", text);
+    }
+
+    fn push_text(&mut self, entity: &'static str, t: f64, level: &'static str, text: String) {
+        self.entries += 1;
+        self.texts.push((entity, t, level, text, self.entries));
+    }
+
+    /// Send what is buffered.
+    pub fn flush(&mut self) -> Result<(), String> {
+        let mut branches: Vec<&str> = self.rows.iter().map(|r| r.0.as_str()).collect();
+        branches.sort_unstable();
+        branches.dedup();
+        for b in branches {
+            let rows: Vec<&(String, f64, Vec<f64>)> =
+                self.rows.iter().filter(|r| r.0 == b).collect();
+            for (j, p) in self.probes.iter().enumerate() {
+                let t = TimeColumn::new_duration_secs(TIMELINE, rows.iter().map(|r| r.1));
+                let cols = Scalars::new(rows.iter().map(|r| r.2[j]))
+                    .columns_of_unit_batches()
+                    .map_err(err)?;
+                self.rec
+                    .send_columns(format!("{}/{b}", p.entity), [t], cols)
+                    .map_err(err)?;
+            }
+        }
+        self.rows.clear();
+        for entity in ["/debug/log", "/debug/marks"] {
+            let rows: Vec<_> = self.texts.iter().filter(|r| r.0 == entity).collect();
+            if rows.is_empty() {
+                continue;
+            }
+            let t = TimeColumn::new_duration_secs(TIMELINE, rows.iter().map(|r| r.1));
+            let n = TimeColumn::new_sequence(ENTRY, rows.iter().map(|r| r.4));
+            let cols = TextLog::update_fields()
+                .with_many_text(rows.iter().map(|r| r.3.as_str()))
+                .with_many_level(rows.iter().map(|r| r.2))
+                .columns_of_unit_batches()
+                .map_err(err)?;
+            self.rec.send_columns(entity, [t, n], cols).map_err(err)?;
+        }
+        self.texts.clear();
+        Ok(())
+    }
+
+    /// Flush and close the file.
+    pub fn finish(mut self) -> Result<PathBuf, String> {
+        self.flush()?;
+        self.rec.flush_blocking().map_err(err)?;
+        Ok(self.path)
+    }
+}
