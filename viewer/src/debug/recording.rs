@@ -7,7 +7,11 @@
 //! when the session stops at the prompt.
 
 use crate::master::Master;
-use rerun::blueprint::{Blueprint, Grid, TextLogView, TimePanel, TimeSeriesView, Vertical};
+use rerun::blueprint::components::PanelState;
+use rerun::blueprint::{
+    Blueprint, BlueprintPanel, Grid, SelectionPanel, TextLogView, TimePanel, TimeSeriesView,
+    Vertical,
+};
 use rerun::{RecordingStream, RecordingStreamBuilder, Scalars, TextLog, TimeColumn};
 use std::path::{Path, PathBuf};
 
@@ -50,10 +54,15 @@ impl DebugRecording {
                     .into()
             })
             .collect();
-        let bp = Blueprint::new(Vertical::new([
-            Grid::new(views).with_grid_columns(3).into(),
-            TextLogView::new("session").with_origin("/debug").into(),
-        ]))
+        let bp = Blueprint::new(
+            Vertical::new([
+                Grid::new(views).with_grid_columns(3).into(),
+                TextLogView::new("session").with_origin("/debug").into(),
+            ])
+            .with_row_shares([3.0, 1.0]),
+        )
+        .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
         .with_time_panel(TimePanel::new().with_timeline(TIMELINE));
         let rec = RecordingStreamBuilder::new("hydroservo-debug")
             .recording_name("debugger")

@@ -322,7 +322,19 @@ impl<'f> Session<'f> {
                 self.auto.insert(self.m.k, cp);
             }
             let prev_t = self.m.t();
-            self.m.step()?;
+            if let Err(e) = self.m.step() {
+                // some FMUs may have stepped: put the whole system back at
+                // the last good point (automatic checkpoint + replay)
+                let k = self.m.k;
+                let back = self.go_back_to(k);
+                return Err(match back {
+                    Ok(()) => format!(
+                        "{e}\nstopped at the last good point t = {} s (step {k}); `set`, `restore` or `reverse-step` go on from here",
+                        secs(self.m.t())
+                    ),
+                    Err(b) => format!("{e}\nand the system could not be put back ({b}): `restore` a checkpoint"),
+                });
+            }
             if let Some(r) = &mut self.rec {
                 r.sample(&mut self.m, &self.branch)?;
             }
