@@ -1,5 +1,6 @@
 //! `viewer debug [SYSTEM.ssp | X.fmu] [--script FILE] [--out DIR]
-//! [--checkpoint-every K]` — the interactive co-simulation debugger.
+//! [--checkpoint-every K] [--realtime [FACTOR]]` — the interactive
+//! co-simulation debugger.
 //!
 //! Loads the system through the FMI ABI as the demo does (any SSP 1.0
 //! archive, or one FMU with its inputs held at their start values),
@@ -10,6 +11,7 @@
 //! status is non-zero when a command or an `expect` failed.
 
 mod command;
+mod prompt;
 mod recording;
 mod session;
 mod state_file;
@@ -19,7 +21,7 @@ use crate::master::Master;
 use crate::model_description::VarType;
 use crate::ssp;
 use session::{Flow, Session};
-use std::io::{BufRead, IsTerminal, Write};
+use std::io::{BufRead, IsTerminal};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -28,6 +30,7 @@ struct Args {
     script: Option<PathBuf>,
     out: PathBuf,
     every: u64,
+    realtime: Option<f64>,
 }
 
 fn parse_args(args: &[String]) -> Result<Args, String> {
@@ -36,9 +39,27 @@ fn parse_args(args: &[String]) -> Result<Args, String> {
         script: None,
         out: PathBuf::from("."),
         every: 100,
+        realtime: None,
     };
-    let mut it = args.iter();
+    let mut it = args.iter().peekable();
     while let Some(x) = it.next() {
+        if x == "--realtime" {
+            // an optional factor: simulated seconds per wall second
+            let f = match it.peek().map(|v| v.parse::<f64>()) {
+                Some(Ok(f)) => {
+                    it.next();
+                    f
+                }
+                _ => 1.0,
+            };
+            if !(f.is_finite() && f > 0.0) {
+                return Err(format!(
+                    "--realtime {f}: the factor must be a positive number"
+                ));
+            }
+            a.realtime = Some(f);
+            continue;
+        }
         let mut value = |flag: &str| {
             it.next()
                 .cloned()
@@ -136,6 +157,7 @@ fn run(args: &[String]) -> Result<bool, String> {
     })?;
     let mut s = Session::new(m, &fmus)?;
     s.auto_every = a.every;
+    s.realtime = a.realtime;
     s.system = path.file_name().map_or_else(
         || path.display().to_string(),
         |f| f.to_string_lossy().into_owned(),
@@ -241,30 +263,46 @@ fn source(s: &mut Session, file: &Path, depth: usize) -> Result<bool, String> {
     Ok(ok)
 }
 
-/// The prompt on standard input until `quit` or end of input.
+/// The prompt until `quit` or end of input: a line editor on a terminal,
+/// plain lines (echoed) otherwise.
 fn interactive(s: &mut Session) -> bool {
-    let tty = std::io::stdin().is_terminal();
+    if std::io::stdin().is_terminal() {
+        match prompt::Prompt::new(s.completion_names()) {
+            Ok(p) => return edited(s, p),
+            Err(e) => eprintln!("viewer debug: {e}; reading plain lines"),
+        }
+    }
     let mut ok = true;
-    let stdin = std::io::stdin();
-    let mut lines = stdin.lock().lines();
-    loop {
-        if tty {
-            print!("(hsdbg) ");
-            let _ = std::io::stdout().flush();
-        }
-        let Some(Ok(l)) = lines.next() else { break };
-        if !tty {
-            println!("(hsdbg) {l}");
-        }
-        match line(s, &l, 0) {
-            Ok(r) => ok &= r,
-            Err(e) => {
-                println!("error: {e}");
-                ok = false;
-            }
-        }
+    for l in std::io::stdin().lock().lines() {
+        let Ok(l) = l else { break };
+        println!("(hsdbg) {l}");
+        ok &= line(s, &l, 0).unwrap_or_else(|e| {
+            println!("error: {e}");
+            false
+        });
         if s.quit {
             break;
+        }
+    }
+    ok
+}
+
+fn edited(s: &mut Session, mut p: prompt::Prompt) -> bool {
+    s.interrupt = Some(p.interrupt.clone());
+    let mut ok = true;
+    loop {
+        match p.read() {
+            prompt::Read::Line(l) => {
+                ok &= line(s, &l, 0).unwrap_or_else(|e| {
+                    println!("error: {e}");
+                    false
+                });
+                if s.quit {
+                    break;
+                }
+            }
+            prompt::Read::Interrupted => println!("^C (quit or Ctrl-D ends the session)"),
+            prompt::Read::End => break,
         }
     }
     ok

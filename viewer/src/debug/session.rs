@@ -12,6 +12,8 @@ use crate::model_description::{VarType, Variable};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 /// A resolved `component.variable`.
 #[derive(Clone)]
@@ -59,6 +61,11 @@ pub struct Session<'f> {
     /// Names the system in state files (the SSP's or FMU's file name).
     pub system: String,
     rec: Option<DebugRecording>,
+    /// Set by Ctrl-C: a running `continue`/`step` stops at the last
+    /// completed communication point.
+    pub interrupt: Option<Arc<AtomicBool>>,
+    /// `--realtime FACTOR`: simulated seconds per wall second while running.
+    pub realtime: Option<f64>,
     /// The branch the run is on, and every branch: (name, step it left
     /// from, its state when last left).
     branch: String,
@@ -99,6 +106,8 @@ impl<'f> Session<'f> {
             quit: false,
             system: String::new(),
             rec: None,
+            interrupt: None,
+            realtime: None,
             branch: "main".into(),
             branches: vec![("main".into(), 0, None)],
         })
@@ -109,6 +118,20 @@ impl<'f> Session<'f> {
         rec.sample(&mut self.m, &self.branch)?;
         self.rec = Some(rec);
         Ok(())
+    }
+
+    /// What the prompt completes: every component.variable and component.
+    pub fn completion_names(&self) -> super::prompt::Names {
+        let mut variables = Vec::new();
+        for (ci, f) in self.fmus.iter().enumerate() {
+            for v in &f.md.variables {
+                variables.push(format!("{}.{}", self.m.names[ci], v.name));
+            }
+        }
+        super::prompt::Names {
+            variables,
+            components: self.m.names.clone(),
+        }
     }
 
     /// Put a command and its output in the recording, and send what waits.
@@ -313,9 +336,23 @@ impl<'f> Session<'f> {
         }
         let h = self.m.h;
         let end = until.unwrap_or(f64::INFINITY).min(self.stop_time());
+        if let Some(i) = &self.interrupt {
+            i.store(false, Ordering::SeqCst);
+        }
+        let (wall0, t0) = (std::time::Instant::now(), self.m.t());
         for _ in 0..n {
             if self.m.t() + 0.5 * h > end {
                 break;
+            }
+            if self
+                .interrupt
+                .as_ref()
+                .is_some_and(|i| i.swap(false, Ordering::SeqCst))
+            {
+                return Ok(vec![format!(
+                    "interrupted (Ctrl-C) at t = {} s",
+                    secs(self.m.t())
+                )]);
             }
             if self.m.k.is_multiple_of(self.auto_every) && !self.auto.contains_key(&self.m.k) {
                 let cp = self.m.save()?;
@@ -337,6 +374,13 @@ impl<'f> Session<'f> {
             }
             if let Some(r) = &mut self.rec {
                 r.sample(&mut self.m, &self.branch)?;
+            }
+            if let Some(f) = self.realtime {
+                // paced so that motion can be watched
+                let due = std::time::Duration::from_secs_f64((self.m.t() - t0) / f);
+                if let Some(wait) = due.checked_sub(wall0.elapsed()) {
+                    std::thread::sleep(wait);
+                }
             }
             if breaks {
                 let hits = self.check_breaks(prev_t)?;
