@@ -131,6 +131,10 @@ impl Instance {
         match target::resolve(&param, env) {
             Ok(None) => {}
             Ok(Some(t)) => {
+                let (t, warning) = target::reachable(t);
+                if let Some(w) = warning {
+                    self.warn(&format!("Rerun viewer: {w}"));
+                }
                 match Recorder::open(&t, self.slave.model_name(), &self.name, vars, &placement) {
                     Ok(r) => {
                         self.recorder = Some(r);

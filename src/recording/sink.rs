@@ -27,6 +27,7 @@ const SOLVER: [&str; 4] = [
 ];
 
 /// One batch handed from the simulation thread to the recording worker.
+#[derive(Clone)]
 pub struct Batch {
     pub rows: Columns,
     pub solver: Columns,
@@ -47,8 +48,10 @@ struct Layout {
 /// The recording of one instance: the stream, and a worker thread that
 /// serialises the batches so the simulation thread only appends rows.
 pub struct RerunSink {
-    stream: Option<RecordingStream>,
-    grpc: bool,
+    /// The streams, each with "is a gRPC stream": one for a file or a
+    /// viewer, two (file, viewer) for both — separate streams, so a viewer
+    /// that goes away never keeps the file from being closed.
+    streams: Vec<(RecordingStream, bool)>,
     tx: Option<Sender<Batch>>,
     worker: Option<JoinHandle<Option<String>>>,
 }
@@ -64,6 +67,28 @@ fn color(c: [u8; 4]) -> Color {
 
 fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
+}
+
+/// Surface an unwritable recording path now, not in the writer thread.
+fn writable(path: &str) -> Result<(), String> {
+    if let Some(dir) = std::path::Path::new(path)
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+    {
+        if !dir.is_dir() {
+            return Err(format!(
+                "cannot write '{path}': directory {} does not exist",
+                dir.display()
+            ));
+        }
+    }
+    std::fs::OpenOptions::new()
+        .create(true)
+        .truncate(true)
+        .write(true)
+        .open(path)
+        .map(|_| ())
+        .map_err(|e| format!("cannot write '{path}': {e}"))
 }
 
 impl RerunSink {
@@ -84,47 +109,92 @@ impl RerunSink {
             .map(|r| format!("{prefix}/{r}"))
             .unwrap_or_else(|| format!("{prefix}/model"));
         let root = model_root;
-        let mut builder = RecordingStreamBuilder::new(model)
-            .recording_name(instance)
-            .default_enabled(true)
-            .enabled(true);
-        if !placement.recording_id.is_empty() {
-            builder = builder
-                .recording_id(placement.recording_id.clone())
-                .send_properties(true);
-        }
+        let builder = || {
+            let b = RecordingStreamBuilder::new(model)
+                .recording_name(instance)
+                .default_enabled(true)
+                .enabled(true);
+            if placement.recording_id.is_empty() {
+                b
+            } else {
+                b.recording_id(placement.recording_id.clone())
+                    .send_properties(true)
+            }
+        };
         // No blueprint from inside the FMU: in rerun 0.36.3 building one leaks a
         // memory recording stream and its two threads per call (a reference
         // cycle in its memory sink), which a long-lived host would accumulate.
         // The layouts ship as viewer/layouts/<Model>.rbl and with the viewer's
         // scenarios instead.
-        let (stream, grpc) = match target {
-            Target::File(path) => {
-                if let Some(dir) = std::path::Path::new(path)
-                    .parent()
-                    .filter(|d| !d.as_os_str().is_empty())
-                {
-                    if !dir.is_dir() {
-                        return Err(format!(
-                            "cannot write '{path}': directory {} does not exist",
-                            dir.display()
-                        ));
-                    }
+        let save = |b: RecordingStreamBuilder, path: &str| -> Result<RecordingStream, String> {
+            writable(path)?;
+            b.save(path).map_err(err)
+        };
+        let connect = |b: RecordingStreamBuilder, url: &str| -> Result<RecordingStream, String> {
+            probe(url, Duration::from_millis(300))?;
+            b.connect_grpc_opts(url.to_string()).map_err(err)
+        };
+        let streams = match target {
+            Target::File(path) => vec![(save(builder(), path)?, false)],
+            Target::Grpc(url) => vec![(connect(builder(), url)?, true)],
+            Target::Both { file, url } => {
+                let file_stream = save(builder(), file)?;
+                // the viewer is a bonus: if it does not answer, the file alone
+                match connect(builder(), url) {
+                    Ok(live) => vec![(file_stream, false), (live, true)],
+                    Err(_) => vec![(file_stream, false)],
                 }
-                // surface an unwritable path now, not in the writer thread
-                std::fs::OpenOptions::new()
-                    .create(true)
-                    .truncate(true)
-                    .write(true)
-                    .open(path)
-                    .map_err(|e| format!("cannot write '{path}': {e}"))?;
-                (builder.save(path).map_err(err)?, false)
-            }
-            Target::Grpc(url) => {
-                probe(url, Duration::from_millis(300))?;
-                (builder.connect_grpc_opts(url.clone()).map_err(err)?, true)
             }
         };
+        for (stream, _) in &streams {
+            Self::log_statics(stream, &prefix, &root, series, (legend, anchor))?;
+        }
+        let layout = Layout {
+            prefix,
+            series: series.iter().map(|(_, _, s)| s.entity.clone()).collect(),
+            root,
+        };
+        let (tx, rx) = channel::<Batch>();
+        let recs: Vec<RecordingStream> = streams.iter().map(|(s, _)| s.clone()).collect();
+        let worker = std::thread::Builder::new()
+            .name("hydroservo-rec".into())
+            .spawn(move || {
+                let mut failed = None;
+                while let Ok(batch) = rx.recv() {
+                    if failed.is_some() {
+                        continue;
+                    }
+                    let Some((last, others)) = recs.split_last() else {
+                        break;
+                    };
+                    for rec in others {
+                        if let Err(e) = layout.try_send(rec, batch.clone()) {
+                            failed = Some(e);
+                        }
+                    }
+                    if let Err(e) = layout.try_send(last, batch) {
+                        failed = Some(e);
+                    }
+                }
+                failed
+            })
+            .map_err(|e| format!("cannot start the recording thread: {e}"))?;
+        Ok(RerunSink {
+            streams,
+            tx: Some(tx),
+            worker: Some(worker),
+        })
+    }
+
+    /// What every stream gets once: series names, solver series names, the
+    /// schematic's legend and scale note.
+    fn log_statics(
+        stream: &RecordingStream,
+        prefix: &str,
+        root: &str,
+        series: &[(u32, f64, Series)],
+        (legend, anchor): (&str, [f32; 2]),
+    ) -> Result<(), String> {
         stream.set_log_time_enabled(false);
         for (_, _, s) in series {
             stream
@@ -169,33 +239,7 @@ impl RerunSink {
                 )
                 .map_err(err)?;
         }
-        let layout = Layout {
-            prefix,
-            series: series.iter().map(|(_, _, s)| s.entity.clone()).collect(),
-            root,
-        };
-        let (tx, rx) = channel::<Batch>();
-        let rec = stream.clone();
-        let worker = std::thread::Builder::new()
-            .name("hydroservo-rec".into())
-            .spawn(move || {
-                let mut failed = None;
-                while let Ok(batch) = rx.recv() {
-                    if failed.is_none() {
-                        if let Err(e) = layout.try_send(&rec, batch) {
-                            failed = Some(e);
-                        }
-                    }
-                }
-                failed
-            })
-            .map_err(|e| format!("cannot start the recording thread: {e}"))?;
-        Ok(RerunSink {
-            stream: Some(stream),
-            grpc,
-            tx: Some(tx),
-            worker: Some(worker),
-        })
+        Ok(())
     }
 
     /// Hand a batch to the worker (logging never stops the simulation).
@@ -213,16 +257,20 @@ impl RerunSink {
             .worker
             .take()
             .and_then(|w| w.join().unwrap_or(Some("recording thread panicked".into())));
-        let Some(rec) = self.stream.take() else {
-            return Ok(());
-        };
-        let flushed = rec.flush_with_timeout(FLUSH_TIMEOUT);
-        match (&flushed, self.grpc) {
-            (Err(_), true) => {
-                // a gRPC sink that cannot flush may block its drop forever: leak it instead
-                std::mem::forget(rec);
+        let mut flushed = Ok(());
+        for (rec, grpc) in std::mem::take(&mut self.streams) {
+            let f = rec.flush_with_timeout(FLUSH_TIMEOUT);
+            match (&f, grpc) {
+                (Err(_), true) => {
+                    // a gRPC sink that cannot flush may block its drop forever: leak
+                    // it instead (a file stream beside it is closed all the same)
+                    std::mem::forget(rec);
+                }
+                _ => drop(rec),
             }
-            _ => drop(rec),
+            if flushed.is_ok() {
+                flushed = f;
+            }
         }
         if let Some(e) = failed {
             return Err(format!("some data was not recorded: {e}"));

@@ -14,6 +14,24 @@ pub enum Target {
     File(String),
     /// Stream to a running viewer's gRPC proxy (`rerun+http://host:port/proxy`).
     Grpc(String),
+    /// Both: `path.rrd;rerun+http://…` — the file always, the viewer while
+    /// it listens (a live view that leaves a recording behind).
+    Both { file: String, url: String },
+}
+
+/// A `Both` target whose viewer does not answer becomes its file alone,
+/// with the warning to give; other targets are returned as they are.
+pub fn reachable(t: Target) -> (Target, Option<String>) {
+    match t {
+        Target::Both { file, url } => match probe(&url, Duration::from_millis(300)) {
+            Ok(()) => (Target::Both { file, url }, None),
+            Err(e) => (
+                Target::File(file.clone()),
+                Some(format!("{e}: recording to {file} only")),
+            ),
+        },
+        t => (t, None),
+    }
 }
 
 /// Parse the parameter (falling back to the environment when it is empty).
@@ -27,6 +45,19 @@ pub fn resolve(parameter: &str, env: Option<String>) -> Result<Option<Target>, S
     let v = value.trim();
     if v.is_empty() {
         return Ok(None);
+    }
+    if let Some((a, b)) = v.split_once(';') {
+        let (a, b) = (a.trim(), b.trim());
+        let url = |u: &str| u.starts_with("rerun+http://") || u.starts_with("rerun+https://");
+        return match (a, b) {
+            (f, u) | (u, f) if f.ends_with(".rrd") && url(u) => Ok(Some(Target::Both {
+                file: f.to_string(),
+                url: u.to_string(),
+            })),
+            _ => Err(format!(
+                "rerun_recording = '{v}': two targets are a path ending in .rrd and a rerun+http:// URL, joined by ';'"
+            )),
+        };
     }
     if v.starts_with("rerun+http://") || v.starts_with("rerun+https://") {
         return Ok(Some(Target::Grpc(v.to_string())));
@@ -88,6 +119,36 @@ mod tests {
             )))
         );
         assert!(resolve("recording.txt", None).is_err());
+        let both = Ok(Some(Target::Both {
+            file: "a.rrd".into(),
+            url: "rerun+http://127.0.0.1:9876/proxy".into(),
+        }));
+        assert_eq!(
+            resolve("a.rrd;rerun+http://127.0.0.1:9876/proxy", None),
+            both
+        );
+        assert_eq!(
+            resolve(" rerun+http://127.0.0.1:9876/proxy ; a.rrd", None),
+            both
+        );
+        assert!(resolve("a.rrd;b.rrd", None)
+            .unwrap_err()
+            .contains("joined by ';'"));
+    }
+
+    #[test]
+    fn both_without_a_viewer_is_the_file_with_a_warning() {
+        let port = std::net::TcpListener::bind("127.0.0.1:0")
+            .and_then(|l| l.local_addr())
+            .map(|a| a.port())
+            .unwrap_or(1);
+        let t = Target::Both {
+            file: "a.rrd".into(),
+            url: format!("rerun+http://127.0.0.1:{port}/proxy"),
+        };
+        let (t, w) = reachable(t);
+        assert_eq!(t, Target::File("a.rrd".into()));
+        assert!(w.is_some_and(|w| w.contains("recording to a.rrd only")));
     }
 
     #[test]

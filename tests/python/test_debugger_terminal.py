@@ -54,6 +54,15 @@ class Terminal:
         os.close(self.master)
 
 
+def assert_four_whole_recordings(d):
+    """The session's three FMU recordings and its own, each closed properly."""
+    files = sorted(d.glob("debug-*.rrd"))
+    assert len(files) == 4, files
+    for f in files:
+        code, text = verify(f)
+        assert code == 0, (f, text)
+
+
 def test_prompt_completion_interrupt_and_quit(tmp_path):
     t = Terminal([str(viewer_binary()), "debug", "--out", str(tmp_path), "--realtime", "1"], cwd=tmp_path)
     try:
@@ -77,8 +86,59 @@ def test_prompt_completion_interrupt_and_quit(tmp_path):
         assert t.p.wait(timeout=60) == 0
     finally:
         t.close()
-    files = sorted(tmp_path.glob("debug-*.rrd"))
-    assert len(files) == 4
-    for f in files:
-        code, text = verify(f)
-        assert code == 0, (f, text)
+    assert_four_whole_recordings(tmp_path)
+
+
+def test_a_live_viewer_that_goes_away_leaves_the_session_and_its_files_whole(tmp_path):
+    """--connect streams to a viewer beside the files; killing the viewer
+    mid-session does not stop or slow the session, and every file closes."""
+    from recording_util import free_port, rerun_cli
+
+    port = free_port()
+    viewer = subprocess.Popen([rerun_cli(), "--headless", "--bind", "127.0.0.1", "--port", str(port)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                              env={**os.environ, "RERUN_ANALYTICS": "0"})
+    try:
+        url = f"rerun+http://127.0.0.1:{port}/proxy"
+        deadline = time.monotonic() + 60
+        import socket
+
+        while True:  # until the viewer listens
+            try:
+                socket.create_connection(("127.0.0.1", port), timeout=0.5).close()
+                break
+            except OSError:
+                assert time.monotonic() < deadline, "the headless viewer did not start"
+                time.sleep(0.2)
+        script = tmp_path / "s.hsdbg"
+        script.write_text("continue\nprint axis.x_table\n")
+        t0 = time.monotonic()
+        # paced at 4x: the 8 s run takes about 2 s; the viewer dies after 0.8 s
+        p = subprocess.Popen([str(viewer_binary()), "debug", "--connect", url, "--realtime", "4",
+                              "--script", str(script), "--out", str(tmp_path)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(0.8)
+        viewer.kill()
+        out, err = p.communicate(timeout=120)
+        wall = time.monotonic() - t0
+    finally:
+        if viewer.poll() is None:
+            viewer.kill()
+    assert p.returncode == 0, out + err
+    assert f"streaming to the viewer at {url}" in out
+    assert "reached the stop time" in out and "axis.x_table = " in out
+    assert wall < 2.0 + 12.0, wall  # the pace, plus at most the flush timeouts
+    assert_four_whole_recordings(tmp_path)
+
+
+def test_a_viewer_that_never_listened_is_named_once(tmp_path):
+    from recording_util import free_port
+
+    script = tmp_path / "s.hsdbg"
+    script.write_text("step 100\n")
+    url = f"rerun+http://127.0.0.1:{free_port()}/proxy"
+    r = subprocess.run([str(viewer_binary()), "debug", "--connect", url, "--script", str(script),
+                        "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stderr.count(f"no viewer answers at {url}: recording to files only") == 1, r.stderr
+    assert_four_whole_recordings(tmp_path)

@@ -31,6 +31,7 @@ struct Args {
     out: PathBuf,
     every: u64,
     realtime: Option<f64>,
+    connect: Option<String>,
 }
 
 fn parse_args(args: &[String]) -> Result<Args, String> {
@@ -40,6 +41,7 @@ fn parse_args(args: &[String]) -> Result<Args, String> {
         out: PathBuf::from("."),
         every: 100,
         realtime: None,
+        connect: None,
     };
     let mut it = args.iter().peekable();
     while let Some(x) = it.next() {
@@ -68,6 +70,15 @@ fn parse_args(args: &[String]) -> Result<Args, String> {
         match x.as_str() {
             "--script" => a.script = Some(PathBuf::from(value("--script")?)),
             "--out" => a.out = PathBuf::from(value("--out")?),
+            "--connect" => {
+                let url = value("--connect")?;
+                if !url.starts_with("rerun+http://") {
+                    return Err(format!(
+                        "--connect {url}: a viewer's URL is rerun+http://HOST:PORT/proxy"
+                    ));
+                }
+                a.connect = Some(url);
+            }
             "--checkpoint-every" => {
                 let v = value("--checkpoint-every")?;
                 a.every =
@@ -112,6 +123,66 @@ fn load_system(path: &Path) -> Result<(ssp::System, Vec<Fmu>), String> {
     ssp::load_with_fmus(path)
 }
 
+/// Does something listen at the host:port of a `rerun+http://` URL?
+fn answers(url: &str) -> bool {
+    url.strip_prefix("rerun+http://")
+        .and_then(|r| r.split('/').next())
+        .and_then(|hp| std::net::ToSocketAddrs::to_socket_addrs(hp).ok())
+        .into_iter()
+        .flatten()
+        .any(|a| {
+            std::net::TcpStream::connect_timeout(&a, std::time::Duration::from_millis(300)).is_ok()
+        })
+}
+
+/// At a terminal with a display, without `--connect`: a `rerun` viewer of
+/// its own on a free local port, when one is installed. Its URL once it
+/// listens.
+fn spawn_viewer() -> Option<String> {
+    let display =
+        std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some();
+    if !display || !std::io::stdin().is_terminal() {
+        return None;
+    }
+    let cli = crate::out::rerun_cli()?;
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .ok()?
+        .port();
+    std::process::Command::new(cli)
+        .args(["--bind", "127.0.0.1", "--port", &port.to_string()])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .ok()?;
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    for _ in 0..50 {
+        if answers(&url) {
+            return Some(url);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(200));
+    }
+    eprintln!(
+        "viewer debug: the spawned rerun viewer did not start listening: recording to files only"
+    );
+    None
+}
+
+/// The viewer to stream to: `--connect URL` when it answers (else a warning,
+/// once: the session records to its files alone), or one spawned.
+fn live_viewer(connect: Option<&str>) -> Option<String> {
+    let Some(url) = connect else {
+        return spawn_viewer().inspect(|u| println!("streaming to a new viewer at {u}"));
+    };
+    if answers(url) {
+        println!("streaming to the viewer at {url}");
+        Some(url.to_string())
+    } else {
+        eprintln!("viewer debug: no viewer answers at {url}: recording to files only");
+        None
+    }
+}
+
 pub fn main(args: &[String]) -> ExitCode {
     match run(args) {
         Ok(true) => ExitCode::SUCCESS,
@@ -142,6 +213,7 @@ fn run(args: &[String]) -> Result<bool, String> {
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_secs());
     let mut recordings = Vec::new();
+    let live = live_viewer(a.connect.as_deref());
     let m = Master::start(&sys, &fmus, |name| {
         let ci = sys.components.iter().position(|c| c.name == name);
         let records = ci.is_some_and(|ci| fmus[ci].md.variable("rerun_recording").is_some());
@@ -150,10 +222,19 @@ fn run(args: &[String]) -> Result<bool, String> {
         }
         let file = a.out.join(format!("debug-{stamp}.{name}.rrd"));
         recordings.push(file.clone());
-        vec![(
-            "rerun_recording".to_string(),
-            Param::Str(file.to_string_lossy().into_owned()),
-        )]
+        let file = file.to_string_lossy().into_owned();
+        // the file always; the viewer too while it listens
+        let target = match &live {
+            Some(url) => format!("{file};{url}"),
+            None => file,
+        };
+        vec![
+            ("rerun_recording".to_string(), Param::Str(target)),
+            (
+                "rerun_recording_id".to_string(),
+                Param::Str(format!("hydroservo-debug-{stamp}-{name}")),
+            ),
+        ]
     })?;
     let mut s = Session::new(m, &fmus)?;
     s.auto_every = a.every;
@@ -207,7 +288,11 @@ fn run(args: &[String]) -> Result<bool, String> {
         })
         .collect::<Result<_, String>>()?;
     let rec_path = a.out.join(format!("debug-{stamp}.debug.rrd"));
-    s.record_to(recording::DebugRecording::create(&rec_path, &probes)?)?;
+    s.record_to(recording::DebugRecording::create(
+        &rec_path,
+        &probes,
+        live.as_deref(),
+    )?)?;
     let ok = match &a.script {
         Some(f) => source(&mut s, f, 0)?,
         None => interactive(&mut s),

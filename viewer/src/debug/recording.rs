@@ -25,8 +25,34 @@ struct Probe {
     entity: String,
 }
 
+/// The ready layout: a plot per coupled variable (every branch in it), the
+/// session log below.
+fn layout(probes: &[(usize, String, u32)]) -> Blueprint {
+    let views: Vec<_> = probes
+        .iter()
+        .map(|(_, name, _)| {
+            TimeSeriesView::new(name.as_str())
+                .with_origin(format!("/{}", name.replace('.', "/")))
+                .into()
+        })
+        .collect();
+    Blueprint::new(
+        Vertical::new([
+            Grid::new(views).with_grid_columns(3).into(),
+            TextLogView::new("session").with_origin("/debug").into(),
+        ])
+        .with_row_shares([3.0, 1.0]),
+    )
+    .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+    .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
+    .with_time_panel(TimePanel::new().with_timeline(TIMELINE))
+}
+
 pub struct DebugRecording {
     rec: RecordingStream,
+    /// The live viewer's stream beside the file's (separate, so a viewer
+    /// that goes away never keeps the file from being closed).
+    live: Option<RecordingStream>,
     pub path: PathBuf,
     probes: Vec<Probe>,
     /// Buffered samples: (branch, t, one value per probe).
@@ -44,34 +70,33 @@ fn err(e: impl std::fmt::Display) -> String {
 
 impl DebugRecording {
     /// Record the variables `probes` ((component index, name, value
-    /// reference) of the system's coupled outputs) to `path`.
-    pub fn create(path: &Path, probes: &[(usize, String, u32)]) -> Result<Self, String> {
-        let views: Vec<_> = probes
-            .iter()
-            .map(|(_, name, _)| {
-                TimeSeriesView::new(name.as_str())
-                    .with_origin(format!("/{}", name.replace('.', "/")))
-                    .into()
-            })
-            .collect();
-        let bp = Blueprint::new(
-            Vertical::new([
-                Grid::new(views).with_grid_columns(3).into(),
-                TextLogView::new("session").with_origin("/debug").into(),
-            ])
-            .with_row_shares([3.0, 1.0]),
-        )
-        .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
-        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
-        .with_time_panel(TimePanel::new().with_timeline(TIMELINE));
-        let rec = RecordingStreamBuilder::new("hydroservo-debug")
-            .recording_name("debugger")
-            .with_blueprint(bp)
-            .save(path)
-            .map_err(err)?;
+    /// reference) of the system's coupled outputs) to `path`, and to the
+    /// viewer at `live` too (a `rerun+http://…/proxy` URL that answered).
+    pub fn create(
+        path: &Path,
+        probes: &[(usize, String, u32)],
+        live: Option<&str>,
+    ) -> Result<Self, String> {
+        let id = format!("hydroservo-debug-{}", std::process::id());
+        let builder = || {
+            RecordingStreamBuilder::new("hydroservo-debug")
+                .recording_id(id.clone())
+                .recording_name("debugger")
+                .with_blueprint(layout(probes))
+        };
+        let rec = builder().save(path).map_err(err)?;
         rec.set_log_time_enabled(false);
+        let live = match live {
+            Some(url) => {
+                let s = builder().connect_grpc_opts(url.to_string()).map_err(err)?;
+                s.set_log_time_enabled(false);
+                Some(s)
+            }
+            None => None,
+        };
         Ok(DebugRecording {
             rec,
+            live,
             path: path.to_path_buf(),
             probes: probes
                 .iter()
@@ -118,8 +143,19 @@ impl DebugRecording {
         self.texts.push((entity, t, level, text, self.entries));
     }
 
-    /// Send what is buffered.
+    /// Send what is buffered, to the file and the live viewer.
     pub fn flush(&mut self) -> Result<(), String> {
+        if let Some(live) = &self.live {
+            // a viewer that went away is not the session's problem
+            let _ = self.send(live);
+        }
+        self.send(&self.rec)?;
+        self.rows.clear();
+        self.texts.clear();
+        Ok(())
+    }
+
+    fn send(&self, rec: &RecordingStream) -> Result<(), String> {
         let mut branches: Vec<&str> = self.rows.iter().map(|r| r.0.as_str()).collect();
         branches.sort_unstable();
         branches.dedup();
@@ -131,12 +167,10 @@ impl DebugRecording {
                 let cols = Scalars::new(rows.iter().map(|r| r.2[j]))
                     .columns_of_unit_batches()
                     .map_err(err)?;
-                self.rec
-                    .send_columns(format!("{}/{b}", p.entity), [t], cols)
+                rec.send_columns(format!("{}/{b}", p.entity), [t], cols)
                     .map_err(err)?;
             }
         }
-        self.rows.clear();
         for entity in ["/debug/log", "/debug/marks"] {
             let rows: Vec<_> = self.texts.iter().filter(|r| r.0 == entity).collect();
             if rows.is_empty() {
@@ -149,16 +183,27 @@ impl DebugRecording {
                 .with_many_level(rows.iter().map(|r| r.2))
                 .columns_of_unit_batches()
                 .map_err(err)?;
-            self.rec.send_columns(entity, [t, n], cols).map_err(err)?;
+            rec.send_columns(entity, [t, n], cols).map_err(err)?;
         }
-        self.texts.clear();
         Ok(())
     }
 
-    /// Flush and close the file.
+    /// Flush and close the file. A viewer that went away cannot hold the
+    /// session: its stream's flush waits 3 s at most, and a stream that
+    /// could not flush is not dropped (its drop would wait for the viewer
+    /// forever); the file's stream is closed either way.
     pub fn finish(mut self) -> Result<PathBuf, String> {
         self.flush()?;
-        self.rec.flush_blocking().map_err(err)?;
-        Ok(self.path)
+        match self
+            .rec
+            .flush_with_timeout(std::time::Duration::from_secs(3))
+        {
+            Ok(()) => Ok(self.path),
+            Err(e) => {
+                eprintln!("viewer debug: the live viewer did not take the last data ({e}); {} is complete", self.path.display());
+                std::mem::forget(self.rec);
+                Ok(self.path)
+            }
+        }
     }
 }
