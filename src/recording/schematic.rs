@@ -47,7 +47,7 @@ pub struct Scene {
 pub fn legend(model: &str) -> &'static str {
     match model {
         "ServoValve" => "ServoValve schematic (mm). Flapper displacement ×300, armature rotation ×300, spool displacement ×30; nozzle colour = back pressure (blue 0 → red p_S); arrows = port flows (10 mm = 10 L/min).",
-        "HydrostaticGuide" => "HydrostaticGuide schematic (mm). Heights ×200 (100 µm film = 20 mm), guide waviness and straight-surface height ×200, spool ×20; arrows = port and film flows (10 mm = 10 cm³/s).",
+        "HydrostaticGuide" => "HydrostaticGuide schematic (mm). Heights and waviness ×200 (100 µm film = 20 mm), spool ×20; arrows = port and film flows (10 mm = 10 cm³/s); the red line is the standard straight surface under the nozzle.",
         "FeedAxis" => "FeedAxis schematic (mm). Positions ×0.4 (the 0.5 m stroke = 200 mm); chamber colour = pressure (blue 0 → red 70 kgf/cm²); arrows = valve flows (10 mm = 10 L/min).",
         _ => "",
     }
@@ -56,9 +56,11 @@ pub fn legend(model: &str) -> &'static str {
 /// Where the short scale note sits in each schematic (inside its ready
 /// layout's visual bounds, top left) [mm].
 pub fn legend_anchor(model: &str) -> [f32; 2] {
+    // the note is centred on its anchor: near the middle, so it is not cut
     match model {
         "FeedAxis" => [-60.0, -66.0],
-        _ => [-95.0, -60.0],
+        "HydrostaticGuide" => [15.0, -64.0],
+        _ => [-10.0, -60.0],
     }
 }
 
@@ -142,12 +144,12 @@ pub fn valve(v: &dyn Fn(&str) -> f64) -> Scene {
     ));
     // spool in its bore (y ×30)
     let ys = y * 3e4;
-    s.rects.push(rect([0.0, -20.0], [34.0, 6.0], GREY, "bore"));
-    s.rects.push(rect(
-        [ys, -20.0],
-        [28.0, 4.5],
-        STEEL,
-        format!("spool y {:.1} um", y * 1e6),
+    s.rects.push(rect([0.0, -20.0], [34.0, 6.0], GREY, ""));
+    s.rects.push(rect([ys, -20.0], [28.0, 4.5], STEEL, "spool"));
+    // the value beside the bore, clear of the port flows under it
+    s.notes.push(note(
+        [-70.0, -20.0],
+        format!("spool y {:.1} um", y * 1e6 + 0.0),
     ));
     for lx in [-22.0, 0.0, 22.0] {
         s.rects.push(rect([ys + lx, -20.0], [3.0, 5.5], DARK, ""));
@@ -163,16 +165,13 @@ pub fn valve(v: &dyn Fn(&str) -> f64) -> Scene {
     s.rects.push(rect([-11.0, -29.0], [3.0, 2.0], OIL, "A"));
     s.rects.push(rect([11.0, -29.0], [3.0, 2.0], OIL, "B"));
     s.rects.push(rect([0.0, -11.0], [3.0, 2.0], OIL, "P"));
-    s.arrows.push(arrow(
-        [-11.0, -31.0],
-        [0.0, -qa],
-        format!("Q_A {:.2} L/min", qa),
-    ));
-    s.arrows.push(arrow(
-        [11.0, -31.0],
-        [0.0, -qb],
-        format!("Q_B {:.2} L/min", qb),
-    ));
+    s.arrows.push(arrow([-11.0, -31.0], [0.0, -qa], ""));
+    s.arrows.push(arrow([11.0, -31.0], [0.0, -qb], ""));
+    // the flows' numbers apart from each other (two labels at ±11 mm overlap)
+    s.notes
+        .push(note([-40.0, -34.0], format!("Q_A {:.2} L/min", qa)));
+    s.notes
+        .push(note([40.0, -34.0], format!("Q_B {:.2} L/min", qb)));
     s
 }
 
@@ -205,7 +204,7 @@ pub fn guide(v: &dyn Fn(&str) -> f64) -> Scene {
         [60.0, 12.0],
         STEEL,
         format!(
-            "table h {:.2} um, pocket P3 {:.3} kgf/cm2",
+            "table h {:.2} um, P3 {:.3} kgf/cm2",
             v("h_table") * 1e6,
             v("P_pocket") / 98066.5
         ),
@@ -224,30 +223,32 @@ pub fn guide(v: &dyn Fn(&str) -> f64) -> Scene {
         .push(line(&[[66.0, ref_y], [96.0, ref_y]], [200, 60, 60, 255]));
     s.rects
         .push(rect([80.0, table_bottom + 6.0], [3.0, 6.0], STEEL, ""));
-    s.rects.push(rect(
-        [80.0, table_bottom - 2.0],
-        [2.0, 2.0],
-        DARK,
-        format!(
-            "nozzle gap {:.1} um (z_ref {:.2} um → {:.1} mm)",
-            v("x_gap") * 1e6,
-            z * 1e6,
-            ref_shift
-        ),
+    s.rects
+        .push(rect([80.0, table_bottom - 2.0], [2.0, 2.0], DARK, ""));
+    // the gap's numbers beside the nozzle (a label in its 4 mm box is clipped)
+    s.notes.push(note(
+        [120.0, table_bottom + 2.0],
+        format!("gap X {:.1} um", v("x_gap") * 1e6),
+    ));
+    s.notes.push(note(
+        [120.0, ref_y - 4.0],
+        format!("z_ref {:.2} um ({:.1} mm)", z * 1e6, ref_shift),
     ));
     // spool valve beside the table (opening Y0 + y, ×20)
     let y = v("y_spool") * 2e4;
+    // above the pocket's port, so its label stays clear of the Q3 arrow
+    s.rects
+        .push(rect([-90.0, table_bottom + 30.0], [14.0, 4.0], GREY, ""));
     s.rects.push(rect(
-        [-90.0, table_bottom + 12.0],
-        [14.0, 4.0],
-        GREY,
-        "valve",
-    ));
-    s.rects.push(rect(
-        [-90.0 + y, table_bottom + 12.0],
+        [-90.0 + y, table_bottom + 30.0],
         [10.0, 3.0],
         STEEL,
-        format!("y {:.1} um", v("y_spool") * 1e6),
+        "spool",
+    ));
+    s.notes.push(note(
+        [-92.0, table_bottom + 20.0],
+        // + 0.0: no "-0.0"
+        format!("spool y {:.1} um", v("y_spool") * 1e6 + 0.0),
     ));
     // flows: 10 mm per 10 cm³/s
     let q = 1e6;

@@ -41,7 +41,7 @@ def model_layout(root, bounds, panels):
 
 
 def valve():
-    return model_layout("/valve", ((-100, 45), (-65, 40)), [
+    return model_layout("/valve", ((-95, 75), (-65, 45)), [
         ts("current [mA]", ["/valve/torque_motor/i_diff", "/valve/torque_motor/i_eff"], -22, 22),
         ts("flapper x [um]", ["/valve/flapper/x"], -20, 20),
         ts("spool y [um]", ["/valve/spool/y"], -260, 260),
@@ -54,7 +54,7 @@ def valve():
 
 
 def guide():
-    return model_layout("/guide", ((-110, 100), (-70, 20)), [
+    return model_layout("/guide", ((-125, 160), (-70, 20)), [
         ts("table h, straightness error, guide surface [um]",
            ["/guide/table/h", "/guide/table/straightness_error", "/guide/reference/z", "/guide/guide/w_surface"]),
         ts("film H [um]", ["/guide/film/H"], 0, 200),
