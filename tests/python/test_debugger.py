@@ -277,3 +277,21 @@ info branches
     assert any(x.startswith("(hsdbg) branch stiff\non branch stiff from main at t = 2.9 s") for x in log)
     marks = " ".join(str(x[0]) for x in entries["/debug/marks:TextLog:text"].dropna())
     assert "Breakpoint 1" in marks and "checkpoint before-cut" in marks and "branch stiff from main" in marks
+
+
+def test_regimes_from_the_fmus_events_are_recorded(tmp_path):
+    from rerun.experimental import RrdReader
+
+    r = debug(tmp_path, "break on stick valve\ncontinue\ndelete 1\ncontinue until 0.5\n")
+    assert r.returncode == 0, r.stdout + r.stderr
+    first_stick = step_of(blocks(r.stdout)[1][1]) * H
+    f = next(tmp_path.glob("debug-*.debug.rrd"))
+    df = RrdReader(str(f)).stream().collect().reader(index="sim_time").to_pandas()
+    col = "/regimes/valve/stick/main:Scalars:scalars"
+    assert col in df.columns, sorted(c for c in df.columns if "regimes" in c)
+    rows = df[df[col].notna()]
+    values = {float(x[-1]) for x in rows[col]}
+    assert values == {0.0, 1.0}
+    # the first time the valve is stuck is where `break on stick` stopped
+    t_on = [t.total_seconds() for t, x in zip(rows["sim_time"], rows[col]) if float(x[-1]) == 1.0]
+    assert min(t_on) == pytest.approx(first_stick)

@@ -39,29 +39,43 @@ pub struct Condition {
 }
 
 /// The physical events `break on` knows: (name, what its FMU log message
-/// says when it starts). The FMUs log them under `logEvents`.
-pub const EVENTS: &[(&str, &[&str])] = &[
-    ("end-stop", &["at its end stop", "stop (x ="]),
-    ("touchdown", &["touches a nozzle"]),
-    ("cavitation", &["(cavitation"]),
-    ("stick", &["sticks"]),
-    ("slip", &["breaks away and slides"]),
-    ("saturation", &["saturated"]),
+/// says when it starts, what it says when it ends). The FMUs log them under
+/// `logEvents`; between a start and an end the component is in that regime.
+pub const EVENTS: &[(&str, &[&str], &[&str])] = &[
+    (
+        "end-stop",
+        &["at its end stop", "stop (x ="],
+        &["left its end stop", "left the"],
+    ),
+    ("touchdown", &["touches a nozzle"], &["left the nozzle"]),
+    ("cavitation", &["(cavitation"], &["cavitation ended"]),
+    ("stick", &["sticks"], &["breaks away and slides"]),
+    ("slip", &["breaks away and slides"], &["sticks"]),
+    ("saturation", &["saturated"], &["back within"]),
 ];
 
 /// The event a log message reports the start of, if any (the messages of
 /// an event's end — "left the … stop", "cavitation ended" — are none).
 pub fn event_of(message: &str) -> Option<&'static str> {
-    if [" left ", "ended", "again"]
-        .iter()
-        .any(|e| message.contains(e))
-    {
-        return None;
+    regime_changes(message)
+        .into_iter()
+        .find(|(_, on)| *on)
+        .map(|(n, _)| n)
+}
+
+/// Every regime a message starts (true) or ends (false).
+pub fn regime_changes(message: &str) -> Vec<(&'static str, bool)> {
+    let says = |list: &[&str]| list.iter().any(|s| message.contains(s));
+    let mut out = Vec::new();
+    for (name, starts, ends) in EVENTS {
+        // an end wins: "table left the positive stop (x = …)" ends the end stop
+        if says(ends) {
+            out.push((*name, false));
+        } else if says(starts) {
+            out.push((*name, true));
+        }
     }
-    EVENTS
-        .iter()
-        .find(|(_, says)| says.iter().any(|s| message.contains(s)))
-        .map(|(n, _)| *n)
+    out
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -196,7 +210,7 @@ pub fn parse(line: &str) -> Result<Option<Command>, String> {
             Some(&"when") => Command::BreakWhen(condition(&rest[1..], "break when")?),
             Some(&"at") if rest.len() == 2 => Command::BreakAt(number(rest[1], "break at")?),
             Some(&"on") if (2..=3).contains(&rest.len()) => {
-                let names: Vec<&str> = EVENTS.iter().map(|(n, _)| *n).collect();
+                let names: Vec<&str> = EVENTS.iter().map(|(n, _, _)| *n).collect();
                 let e = names.iter().find(|n| **n == rest[1]).ok_or_else(|| {
                     format!(
                         "no event '{}'; the events are {}",

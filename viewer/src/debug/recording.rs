@@ -1,7 +1,8 @@
 //! The debugger's own recording, `DIR/debug-<time>.debug.rrd` beside the
 //! FMUs' ones: every command with its output (`/debug/log`), breakpoint
 //! hits, checkpoints and branches (`/debug/marks`) on the `sim_time`
-//! timeline, and the coupled variables of each branch under
+//! timeline, the components' regimes from their logged events
+//! (`/regimes/<component>/<regime>/<branch>`, 0/1), and the coupled variables of each branch under
 //! `/<component>/<variable>/<branch>`, so one plot per variable overlays the
 //! original and the what-if runs. Rows are buffered and sent as columns
 //! when the session stops at the prompt.
@@ -36,6 +37,12 @@ fn layout(probes: &[(usize, String, u32)]) -> Blueprint {
                 .into()
         })
         .collect();
+    let mut views = views;
+    views.push(
+        TimeSeriesView::new("regimes (1 = in it: stuck, at an end stop, cavitating, saturated …)")
+            .with_origin("/regimes")
+            .into(),
+    );
     Blueprint::new(
         Vertical::new([
             Grid::new(views).with_grid_columns(3).into(),
@@ -57,6 +64,10 @@ pub struct DebugRecording {
     probes: Vec<Probe>,
     /// Buffered samples: (branch, t, one value per probe).
     rows: Vec<(String, f64, Vec<f64>)>,
+    /// Buffered regime changes: (entity, t, before, after).
+    regimes: Vec<(String, f64, f64, f64)>,
+    /// The last state of each regime entity.
+    regime_state: std::collections::HashMap<String, f64>,
     /// Buffered text: (entity, t, level, text, entry number).
     texts: Vec<(&'static str, f64, &'static str, String, i64)>,
     /// Text entries so far: the `debug_entry` timeline, on which every
@@ -107,6 +118,8 @@ impl DebugRecording {
                 })
                 .collect(),
             rows: Vec::new(),
+            regimes: Vec::new(),
+            regime_state: std::collections::HashMap::new(),
             texts: Vec::new(),
             entries: 0,
         })
@@ -120,6 +133,19 @@ impl DebugRecording {
         }
         self.rows.push((branch.to_string(), m.t(), values));
         Ok(())
+    }
+
+    /// Component `comp` enters (`on`) or leaves a regime (stuck, at an end
+    /// stop, cavitating, saturated …) at `t`: a 0/1 series per regime under
+    /// `/regimes/<component>/<regime>/<branch>`, with a vertical edge.
+    pub fn regime(&mut self, t: f64, comp: &str, regime: &str, on: bool, branch: &str) {
+        let entity = format!("/regimes/{comp}/{regime}/{branch}");
+        let after = if on { 1.0 } else { 0.0 };
+        let before = self
+            .regime_state
+            .insert(entity.clone(), after)
+            .unwrap_or(1.0 - after);
+        self.regimes.push((entity, t, before, after));
     }
 
     /// A command and what it printed.
@@ -151,6 +177,7 @@ impl DebugRecording {
         }
         self.send(&self.rec)?;
         self.rows.clear();
+        self.regimes.clear();
         self.texts.clear();
         Ok(())
     }
@@ -170,6 +197,18 @@ impl DebugRecording {
                 rec.send_columns(format!("{}/{b}", p.entity), [t], cols)
                     .map_err(err)?;
             }
+        }
+        let mut entities: Vec<&str> = self.regimes.iter().map(|r| r.0.as_str()).collect();
+        entities.sort_unstable();
+        entities.dedup();
+        for e in entities {
+            let rows: Vec<_> = self.regimes.iter().filter(|r| r.0 == e).collect();
+            // two samples per change at its time: the edge is drawn upright
+            let t = TimeColumn::new_duration_secs(TIMELINE, rows.iter().flat_map(|r| [r.1, r.1]));
+            let cols = Scalars::new(rows.iter().flat_map(|r| [r.2, r.3]))
+                .columns_of_unit_batches()
+                .map_err(err)?;
+            rec.send_columns(e, [t], cols).map_err(err)?;
         }
         for entity in ["/debug/log", "/debug/marks"] {
             let rows: Vec<_> = self.texts.iter().filter(|r| r.0 == entity).collect();

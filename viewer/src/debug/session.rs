@@ -3,7 +3,7 @@
 //! commands that act on them. Every command writes what it has to say into
 //! a string and returns an error text when it fails; the session goes on.
 
-use super::command::{closest, event_of, Command, Condition, HELP};
+use super::command::{closest, event_of, regime_changes, Command, Condition, HELP};
 use super::recording::DebugRecording;
 use super::state_file;
 use crate::host::{Fmu, Value};
@@ -252,11 +252,27 @@ impl<'f> Session<'f> {
         }
     }
 
+    /// The event messages of the step just taken, by component; regime
+    /// changes go to the recording.
+    fn take_events(&mut self) -> Vec<Vec<String>> {
+        let events: Vec<Vec<String>> = self.m.insts.iter_mut().map(|i| i.events()).collect();
+        if let Some(r) = &mut self.rec {
+            let t = self.m.t();
+            for (c, list) in events.iter().enumerate() {
+                for m in list {
+                    for (regime, on) in regime_changes(m) {
+                        r.regime(t, &self.m.names[c], regime, on, &self.branch);
+                    }
+                }
+            }
+        }
+        events
+    }
+
     /// Look at every breakpoint at the current point; the hits' reports.
-    fn check_breaks(&mut self, prev_t: f64) -> Result<Vec<String>, String> {
+    fn check_breaks(&mut self, prev_t: f64, events: &[Vec<String>]) -> Result<Vec<String>, String> {
         let t_now = self.m.t();
         let mut hits = Vec::new();
-        let events: Vec<Vec<String>> = self.m.insts.iter_mut().map(|i| i.events()).collect();
         for i in 0..self.breaks.len() {
             if !self.breaks[i].enabled {
                 continue;
@@ -382,8 +398,9 @@ impl<'f> Session<'f> {
                     std::thread::sleep(wait);
                 }
             }
+            let events = self.take_events();
             if breaks {
-                let hits = self.check_breaks(prev_t)?;
+                let hits = self.check_breaks(prev_t, &events)?;
                 if !hits.is_empty() {
                     self.hit_steps.push(self.m.k);
                     for h in &hits {
@@ -409,6 +426,10 @@ impl<'f> Session<'f> {
         debug_assert_eq!(self.m.k, ak);
         while self.m.k < k {
             self.m.step()?;
+            // a replay's events were seen the first time
+            for inst in &mut self.m.insts {
+                inst.events();
+            }
         }
         for b in &mut self.breaks {
             b.prev = None;
