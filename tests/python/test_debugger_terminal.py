@@ -54,6 +54,27 @@ class Terminal:
         os.close(self.master)
 
 
+def headless_viewer(port, *extra):
+    """A headless Rerun viewer listening on 127.0.0.1:port (returned once it listens)."""
+    import socket
+
+    from recording_util import rerun_cli
+
+    viewer = subprocess.Popen([rerun_cli(), "--headless", *extra, "--bind", "127.0.0.1", "--port", str(port)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                              env={**os.environ, "RERUN_ANALYTICS": "0"})
+    deadline = time.monotonic() + 60
+    while True:
+        try:
+            socket.create_connection(("127.0.0.1", port), timeout=0.5).close()
+            return viewer
+        except OSError:
+            if time.monotonic() > deadline:
+                viewer.kill()
+                raise AssertionError("the headless viewer did not start")
+            time.sleep(0.2)
+
+
 def assert_four_whole_recordings(d):
     """The session's three FMU recordings and its own, each closed properly."""
     files = sorted(d.glob("debug-*.rrd"))
@@ -92,24 +113,12 @@ def test_prompt_completion_interrupt_and_quit(tmp_path):
 def test_a_live_viewer_that_goes_away_leaves_the_session_and_its_files_whole(tmp_path):
     """--connect streams to a viewer beside the files; killing the viewer
     mid-session does not stop or slow the session, and every file closes."""
-    from recording_util import free_port, rerun_cli
+    from recording_util import free_port
 
     port = free_port()
-    viewer = subprocess.Popen([rerun_cli(), "--headless", "--bind", "127.0.0.1", "--port", str(port)],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                              env={**os.environ, "RERUN_ANALYTICS": "0"})
+    viewer = headless_viewer(port)
     try:
         url = f"rerun+http://127.0.0.1:{port}/proxy"
-        deadline = time.monotonic() + 60
-        import socket
-
-        while True:  # until the viewer listens
-            try:
-                socket.create_connection(("127.0.0.1", port), timeout=0.5).close()
-                break
-            except OSError:
-                assert time.monotonic() < deadline, "the headless viewer did not start"
-                time.sleep(0.2)
         script = tmp_path / "s.hsdbg"
         script.write_text("continue\nprint axis.x_table\n")
         t0 = time.monotonic()
@@ -142,3 +151,50 @@ def test_a_viewer_that_never_listened_is_named_once(tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     assert r.stderr.count(f"no viewer answers at {url}: recording to files only") == 1, r.stderr
     assert_four_whole_recordings(tmp_path)
+
+
+def test_a_live_viewer_receives_the_session(tmp_path):
+    """A headless viewer on a free local port receives a session streamed
+    with --connect: its screenshot (asked for through the viewer client)
+    shows the plots and the breakpoint hit in the session log."""
+    import matplotlib.image as mpimg
+    import numpy as np
+    from rerun.experimental import ViewerClient
+
+    from recording_util import free_port
+
+    port = free_port()
+    url = f"rerun+http://127.0.0.1:{port}/proxy"
+    viewer = headless_viewer(port, "--hide-welcome-screen", "--window-size", "1400x900")
+    try:
+        client = ViewerClient(url)
+        before = tmp_path / "before.png"
+        client.save_screenshot(str(before))
+        script = tmp_path / "s.hsdbg"
+        script.write_text("break when guide.straightness_error < -5 um\ncontinue\n")
+        r = subprocess.run([str(viewer_binary()), "debug", "--connect", url, "--script", str(script),
+                            "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stdout + r.stderr
+        assert "Breakpoint 1: guide.straightness_error < -5 um" in r.stdout
+        after = tmp_path / "after.png"
+        deadline = time.monotonic() + 60
+        while True:  # the viewer takes a moment to ingest and draw
+            time.sleep(2)
+            client.save_screenshot(str(after))
+            time.sleep(1)
+            if after.exists() and after.stat().st_size > 0:
+                img = mpimg.imread(str(after))[:, :, :3]
+                h, w, _ = img.shape
+                plots = img[int(0.05 * h):int(0.55 * h), :]
+                if (plots.max(axis=2) > 0.3).mean() > 0.02 or time.monotonic() > deadline:
+                    break
+    finally:
+        viewer.kill()
+    # plots drawn where the empty viewer had none
+    empty = mpimg.imread(str(before))[:, :, :3]
+    lit = lambda im: (im[int(0.05 * im.shape[0]):int(0.55 * im.shape[0])].max(axis=2) > 0.3).mean()  # noqa: E731
+    assert lit(img) > 0.02 and lit(img) > 5 * lit(empty), (lit(img), lit(empty))
+    # the session log (the lower panel) holds the hit as a WARN entry: orange text
+    log = img[int(0.58 * h):int(0.76 * h), : w // 2]
+    orange = (log[:, :, 0] > 0.8) & (log[:, :, 1] > 0.4) & (log[:, :, 1] < 0.75) & (log[:, :, 2] < 0.3)
+    assert orange.sum() > 20, orange.sum()
