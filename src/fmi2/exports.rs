@@ -1,6 +1,7 @@
 //! The exported fmi2 functions (FMI 2.0 common + co-simulation API).
 
 use super::instance::{log_raw, Instance, StateBox, INSTANCE_MAGIC, STATE_MAGIC};
+use super::live::{self, Kind};
 use super::types::*;
 use crate::registry;
 use crate::simulation::{CallError, Phase};
@@ -8,11 +9,13 @@ use libc::size_t;
 use std::ffi::{CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// The live instance behind `c`, or None for NULL / freed / foreign pointers.
+/// The live instance behind `c`, or None for NULL / freed / foreign
+/// pointers — decided by the registry of live handles before `c` is read.
 unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() {
+    if !live::contains(Kind::Instance, c) {
         return None;
     }
+    // SAFETY: `c` is a live instance this library allocated (in the registry)
     let inst = &mut *(c as *mut Instance);
     (inst.magic == INSTANCE_MAGIC).then_some(inst)
 }
@@ -203,7 +206,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 inst.resource_location
             ),
         );
-        Box::into_raw(inst) as fmi2Component
+        let c = Box::into_raw(inst) as fmi2Component;
+        live::insert(Kind::Instance, c);
+        c
     }));
     r.unwrap_or(std::ptr::null_mut())
 }
@@ -214,6 +219,9 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         if let Some(inst) = instance(c) {
             inst.close_recorder();
             inst.magic = 0;
+            live::remove(Kind::Instance, c);
+            // SAFETY: allocated by fmi2Instantiate as a Box<Instance>, taken
+            // out of the registry above, so freed exactly once
             drop(Box::from_raw(c as *mut Instance));
         }
     }));
@@ -533,6 +541,12 @@ unsafe fn state_box<'a>(s: fmi2FMUstate) -> Result<&'a mut StateBox, CallError> 
     if s.is_null() {
         return Err(CallError::new("FMU state is NULL"));
     }
+    if !live::contains(Kind::State, s) {
+        return Err(CallError::new(
+            "pointer is not a live FMU state of this library (freed, or never given out)",
+        ));
+    }
+    // SAFETY: a live StateBox this library allocated (in the registry)
     let b = &mut *(s as *mut StateBox);
     if b.magic != STATE_MAGIC {
         return Err(CallError::new(
@@ -559,6 +573,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
                 data,
             });
             *FMUstate = Box::into_raw(b) as fmi2FMUstate;
+            live::insert(Kind::State, *FMUstate);
         } else {
             // overwrite the state the host passes back in
             let b = state_box(*FMUstate)?;
@@ -591,6 +606,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         }
         let b = state_box(*FMUstate)?;
         b.magic = 0;
+        live::remove(Kind::State, *FMUstate);
+        // SAFETY: a live StateBox (checked above), out of the registry now
         drop(Box::from_raw(*FMUstate as *mut StateBox));
         *FMUstate = std::ptr::null_mut();
         Ok(FMI2_OK)
@@ -664,6 +681,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                     data,
                 });
                 *FMUstate = Box::into_raw(b) as fmi2FMUstate;
+                live::insert(Kind::State, *FMUstate);
             } else {
                 let b = state_box(*FMUstate)?;
                 b.data = data;

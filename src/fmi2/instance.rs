@@ -11,7 +11,8 @@ use crate::solver::SolverStats;
 use crate::variables::VarType;
 use std::ffi::CString;
 
-/// Marks a live instance; cleared when freed so stale pointers are caught.
+/// Marks a live instance (a second guard behind the registry of live handles
+/// in `live.rs`, which decides before any pointer is read).
 pub const INSTANCE_MAGIC: u64 = 0x4859_4452_4f53_5256; // "HYDROSRV"
 /// Marks an FMU state allocated by this library.
 pub const STATE_MAGIC: u64 = 0x4859_4452_5354_4154;

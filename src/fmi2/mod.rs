@@ -8,6 +8,7 @@
 
 mod exports;
 mod instance;
+mod live;
 pub mod local;
 mod signatures;
 pub mod types;

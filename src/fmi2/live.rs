@@ -1,0 +1,114 @@
+//! The handles this library gave out and has not taken back: every live
+//! instance (inserted by fmi2Instantiate, removed by fmi2FreeInstance) and
+//! every FMU state (fmi2GetFMUstate / fmi2DeSerializeFMUstate, removed by
+//! fmi2FreeFMUstate). A handle is dereferenced only after it is found here,
+//! so a freed, forged or foreign pointer is refused without reading the
+//! memory it points to (a magic number inside the pointee cannot tell: the
+//! read itself is the fault).
+
+use std::collections::BTreeSet;
+use std::sync::Mutex;
+
+static INSTANCES: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+static STATES: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+
+/// Which kind of handle.
+#[derive(Clone, Copy)]
+pub enum Kind {
+    Instance,
+    State,
+}
+
+fn set(kind: Kind) -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+    let m = match kind {
+        Kind::Instance => &INSTANCES,
+        Kind::State => &STATES,
+    };
+    // a panic elsewhere while holding the lock leaves a usable set
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+pub fn insert(kind: Kind, p: *const std::ffi::c_void) {
+    set(kind).insert(p as usize);
+}
+
+/// Take `p` back; false when it was not live (freed twice, or never ours).
+pub fn remove(kind: Kind, p: *const std::ffi::c_void) -> bool {
+    set(kind).remove(&(p as usize))
+}
+
+pub fn contains(kind: Kind, p: *const std::ffi::c_void) -> bool {
+    !p.is_null() && set(kind).contains(&(p as usize))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::exports::*;
+    use super::super::types::*;
+    use std::ffi::CString;
+
+    fn instantiate() -> fmi2Component {
+        let entry = crate::registry::models()
+            .into_iter()
+            .next()
+            .expect("a model");
+        let guid = CString::new((entry.token)()).expect("token");
+        let cb = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        // SAFETY: valid strings and callbacks for the call
+        let c = unsafe {
+            fmi2Instantiate(
+                c"live".as_ptr(),
+                FMI2_COSIMULATION,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &cb,
+                FMI2_FALSE,
+                FMI2_FALSE,
+            )
+        };
+        assert!(!c.is_null());
+        c
+    }
+
+    #[test]
+    fn freed_and_forged_handles_are_refused_without_being_read() {
+        let c = instantiate();
+        // SAFETY: c is live
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
+            let mut s: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut s), FMI2_OK);
+            assert_eq!(fmi2SetFMUstate(c, s), FMI2_OK);
+            assert_eq!(fmi2FreeFMUstate(c, &mut s), FMI2_OK);
+            assert!(s.is_null());
+        }
+        // a forged instance and state: memory that starts with the magic
+        // numbers is still not ours
+        let mut forged = [super::super::instance::INSTANCE_MAGIC; 64];
+        let f = forged.as_mut_ptr() as fmi2Component;
+        let mut fs = [super::super::instance::STATE_MAGIC; 8];
+        // SAFETY: the calls must refuse the forged pointers without using them
+        unsafe {
+            assert_eq!(fmi2Reset(f), FMI2_ERROR);
+            assert_eq!(
+                fmi2SetFMUstate(c, fs.as_mut_ptr() as fmi2FMUstate),
+                FMI2_ERROR
+            );
+            fmi2FreeInstance(f);
+        }
+        assert_eq!(forged[1], super::super::instance::INSTANCE_MAGIC);
+        // SAFETY: c is freed once; afterwards every call refuses it
+        unsafe {
+            fmi2FreeInstance(c);
+            assert_eq!(fmi2Reset(c), FMI2_ERROR);
+            assert_eq!(fmi2DoStep(c, 0.0, 1e-3, FMI2_TRUE), FMI2_ERROR);
+            fmi2FreeInstance(c);
+        }
+    }
+}
