@@ -139,7 +139,7 @@
       <String start=""/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="rerun_entity_root" valueReference="15" description="Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other; with a prefix the instance sends no blueprint of its own" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rerun_entity_root" valueReference="15" description="Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other (the instances send no blueprint; the ready layouts are viewer/layouts/&lt;Model&gt;.rbl)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 17 -->

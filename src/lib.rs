@@ -2,11 +2,16 @@
 //! hydraulic systems.
 //!
 //! - [`models::servo_valve`]: Oshima & Kanai (1958), the hydraulically
-//!   balanced two-stage servo valve (Paper A of `docs/papers.md`).
+//!   balanced two-stage servo valve.
+//! - [`models::hydrostatic_guide`]: Takeshita et al. (1964), the
+//!   servo-controlled hydrostatic guide surface.
+//! - [`models::feed_axis`]: a machine-tool feed axis (cylinder, table, NC
+//!   position loop) to co-simulate them with (`fmu/ssp/`, NCAxis.ssp).
 //!
 //! Layers: [`variables`] (the declarative table), [`model`] (the model trait),
 //! [`solver`] (RODAS4), [`simulation`] (FMI semantics in safe Rust),
-//! [`model_description`] (XML), [`fmi2`] (the C ABI, the only `unsafe`).
+//! [`model_description`] (XML), [`recording`] (Rerun), [`fmi2`] (the C ABI,
+//! the only `unsafe`).
 
 pub mod fmi2;
 pub mod hydraulics;

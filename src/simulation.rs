@@ -538,3 +538,56 @@ impl<M: Model> Simulation<M> {
         Ok(state)
     }
 }
+
+#[cfg(test)]
+mod state_bytes_tests {
+    use super::*;
+    use crate::models::servo_valve::ServoValve;
+
+    type Sim = Simulation<ServoValve>;
+
+    /// Bytes with a valid header and checksum around `body`: only the bounded
+    /// decode stands between them and the allocator.
+    fn framed(body: &[u8]) -> Vec<u8> {
+        let token = Sim::token();
+        let mut out = Vec::new();
+        out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&STATE_VERSION.to_le_bytes());
+        out.extend_from_slice(&(token.len() as u16).to_le_bytes());
+        out.extend_from_slice(token.as_bytes());
+        out.extend_from_slice(&fnv1a(body, FNV_OFFSET).to_le_bytes());
+        out.extend_from_slice(body);
+        out
+    }
+
+    #[test]
+    fn forged_lengths_and_cut_off_states_are_errors_not_allocations() {
+        let good = Sim::serialize_state(&Sim::new()).expect("serialise");
+        assert!(Sim::deserialize_state(&good).is_ok());
+        // the body follows magic, version, token length, token and checksum
+        let tlen = u16::from_le_bytes([good[6], good[7]]) as usize;
+        let body = &good[8 + tlen + 8..];
+        // every length prefix a forger could write: 0xFF.. (2^64 - 1 elements)
+        for at in (0..body.len().min(256)).step_by(8) {
+            let mut forged = body.to_vec();
+            let end = (at + 8).min(forged.len());
+            forged[at..end].fill(0xFF);
+            let r = Sim::deserialize_state(&framed(&forged));
+            // either refused, or (if that field held no length) a state
+            if let Ok(s) = r {
+                assert_eq!(s.store.len(), ServoValve::VARIABLES.len());
+            }
+        }
+        // a body of nothing but huge prefixes, and every cut-off length
+        assert!(Sim::deserialize_state(&framed(&[0xFF; 64])).is_err());
+        for n in [0, 1, 7, 8, 9, good.len() / 2, good.len() - 1] {
+            assert!(Sim::deserialize_state(&good[..n]).is_err(), "cut at {n}");
+        }
+        // a flipped byte in the body: the checksum says so
+        let mut flipped = good.clone();
+        let last = flipped.len() - 1;
+        flipped[last] ^= 1;
+        let e = Sim::deserialize_state(&flipped).unwrap_err();
+        assert!(e.message.contains("checksum"), "{}", e.message);
+    }
+}

@@ -59,8 +59,10 @@ pub fn back_pressure(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, q_face: f
     )
 }
 
-/// Coulomb (hydraulic-lock) friction on the spool, regularised: F = Fc·tanh(v/v_s),
-/// Fc = lock_friction·A·(p_S − p_T).
+/// Hydraulic-lock friction on the spool with a Stribeck fall from breakaway
+/// to kinetic level, regularised at rest:
+/// F = F_s·(k + (1 − k)·exp(−(v/v_stribeck)²))·tanh(v/v_stick),
+/// F_s = lock_friction·A·(p_S − p_T), k = kinetic_ratio.
 #[inline]
 pub fn friction_force(p: &ValveParams, ps: f64, pt: f64, v: f64) -> f64 {
     let fs = p.lock_friction * p.a_face * (ps - pt).max(0.0);
