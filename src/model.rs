@@ -49,6 +49,11 @@ pub trait Model: Sized + Clone + Serialize + DeserializeOwned + Send + 'static {
     /// DefaultExperiment.
     const STOP_TIME: f64;
     const STEP_SIZE: f64;
+    /// The inputs the model interpolates over a step with their first
+    /// derivative (from fmi2SetRealInputDerivatives, else the slope since
+    /// the last communication point). Empty = inputs held over a step:
+    /// `canInterpolateInputs="false"` and derivatives are refused.
+    const INTERPOLATED_INPUTS: &'static [u32] = &[];
     /// Physics and parameter notes for the generated documentation (HTML).
     const DOC_HTML: &'static str;
 

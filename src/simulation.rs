@@ -319,6 +319,23 @@ impl<M: Model> Simulation<M> {
                     var.name
                 )));
             }
+            if !M::INTERPOLATED_INPUTS.contains(vr) {
+                let interpolated: Vec<&str> = M::INTERPOLATED_INPUTS
+                    .iter()
+                    .filter_map(|r| M::VARIABLES.get(*r as usize))
+                    .map(|v| v.name)
+                    .collect();
+                return Err(CallError::new(format!(
+                    "{fname}: {} holds {} over a step, so its derivative would be ignored (interpolated inputs: {})",
+                    M::NAME,
+                    var.name,
+                    if interpolated.is_empty() {
+                        "none, canInterpolateInputs=\"false\"".to_string()
+                    } else {
+                        interpolated.join(", ")
+                    }
+                )));
+            }
             if *order != 1 {
                 return Err(CallError::new(format!(
                     "{fname}: {}: derivative order {order} not supported (only first derivatives are used)",
@@ -589,5 +606,53 @@ mod state_bytes_tests {
         flipped[last] ^= 1;
         let e = Sim::deserialize_state(&flipped).unwrap_err();
         assert!(e.message.contains("checksum"), "{}", e.message);
+    }
+}
+
+#[cfg(test)]
+mod input_derivative_tests {
+    use super::*;
+    use crate::models::hydrostatic_guide::HydrostaticGuide;
+    use crate::models::servo_valve::ServoValve;
+
+    fn vr<M: Model>(name: &str) -> u32 {
+        M::VARIABLES
+            .iter()
+            .position(|v| v.name == name)
+            .expect("variable") as u32
+    }
+
+    #[test]
+    fn only_interpolated_inputs_take_derivatives() {
+        let mut valve = Simulation::<ServoValve>::new();
+        let e = valve
+            .set_real_input_derivatives(&[vr::<ServoValve>("i_diff")], &[1], &[1.0])
+            .unwrap_err();
+        assert!(
+            e.message.contains("holds i_diff over a step"),
+            "{}",
+            e.message
+        );
+        assert!(e.message.contains("canInterpolateInputs=\"false\""));
+        let mut guide = Simulation::<HydrostaticGuide>::new();
+        let w = vr::<HydrostaticGuide>("w_guide");
+        assert!(guide
+            .set_real_input_derivatives(&[w], &[1], &[1e-3])
+            .is_ok());
+        let e = guide
+            .set_real_input_derivatives(&[vr::<HydrostaticGuide>("F_ext")], &[1], &[1.0])
+            .unwrap_err();
+        assert!(
+            e.message.contains("interpolated inputs: w_guide, x_table"),
+            "{}",
+            e.message
+        );
+        // what the XML declares follows the same table
+        assert!(crate::model_description::model_description::<ServoValve>()
+            .contains("canInterpolateInputs=\"false\""));
+        assert!(
+            crate::model_description::model_description::<HydrostaticGuide>()
+                .contains("canInterpolateInputs=\"true\"")
+        );
     }
 }

@@ -155,6 +155,8 @@ impl Model for FeedAxis {
     const VARIABLES: &'static [crate::variables::Var] = VARIABLES;
     const STOP_TIME: f64 = 6.0;
     const STEP_SIZE: f64 = 1e-3;
+    // the position command: `reference` uses its rate
+    const INTERPOLATED_INPUTS: &'static [u32] = &[FA::x_cmd as u32];
     const DOC_HTML: &'static str = include_str!("doc.html");
 
     fn doc_generated() -> String {

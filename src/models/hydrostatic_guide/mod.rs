@@ -245,6 +245,8 @@ impl Model for HydrostaticGuide {
     const VARIABLES: &'static [crate::variables::Var] = VARIABLES;
     const STOP_TIME: f64 = 2.0;
     const STEP_SIZE: f64 = 1e-3;
+    // the guide's waviness and the table position it is looked up at
+    const INTERPOLATED_INPUTS: &'static [u32] = &[G::w_guide as u32, G::x_table as u32];
     const DOC_HTML: &'static str = include_str!("doc.html");
 
     fn doc_generated() -> String {
