@@ -15,6 +15,9 @@ pub trait Slave: Send {
     fn model_name(&self) -> &'static str;
     fn variables(&self) -> &'static [Var];
     fn phase(&self) -> Phase;
+    /// After fmi2Fatal (a caught panic, or an error the instance cannot
+    /// recover from): only fmi2FreeInstance is allowed from now on.
+    fn mark_fatal(&mut self);
     fn time(&self) -> f64;
     fn setup_experiment(
         &mut self,
@@ -59,6 +62,9 @@ impl<M: Model> Slave for Simulation<M> {
     }
     fn phase(&self) -> Phase {
         Simulation::phase(self)
+    }
+    fn mark_fatal(&mut self) {
+        Simulation::mark_fatal(self)
     }
     fn time(&self) -> f64 {
         Simulation::time(self)

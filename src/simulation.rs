@@ -96,6 +96,12 @@ impl<M: Model> Simulation<M> {
         self.phase
     }
 
+    /// The Fatal state (FMI 2.0 §2.1.3): nothing but fmi2FreeInstance is
+    /// allowed any more, and no state leaves it (not even fmi2Reset).
+    pub fn mark_fatal(&mut self) {
+        self.phase = Phase::Fatal;
+    }
+
     pub fn time(&self) -> f64 {
         self.time
     }

@@ -31,6 +31,11 @@ fn call(
         let Some(inst) = (unsafe { instance(c) }) else {
             return FMI2_ERROR;
         };
+        if inst.slave.phase() == Phase::Fatal {
+            return inst.error(&CallError::new(format!(
+                "{fname}: the instance is in the Fatal state (an earlier call returned fmi2Fatal); only fmi2FreeInstance is allowed"
+            )));
+        }
         let log_calls = inst.category_enabled("logCalls");
         // the host's calls go to the recording too (getters are noise; setters describe themselves)
         let record = inst.recorder.is_some()
@@ -45,6 +50,9 @@ fn call(
             Ok(s) => s,
             Err(e) => {
                 inst.record_text("ERROR", format!("{fname}: {}", e.message));
+                if e.fatal {
+                    inst.slave.mark_fatal();
+                }
                 inst.error(&e)
             }
         };
@@ -64,6 +72,8 @@ fn call(
                 .unwrap_or_else(|| "unknown panic".into());
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 if let Some(inst) = unsafe { instance(c) } {
+                    // its state may be half updated: nothing may use it again
+                    inst.slave.mark_fatal();
                     inst.error(&CallError {
                         fatal: true,
                         message: format!("{fname}: internal error: {why}"),
@@ -773,6 +783,10 @@ pub unsafe extern "C" fn fmi2DoStep(
         "fmi2DoStep",
         || format!("t = {currentCommunicationPoint:.6}, h = {communicationStepSize:e}"),
         |inst| {
+            #[cfg(test)]
+            if super::live::tests::PANIC_IN_STEP.swap(false, std::sync::atomic::Ordering::SeqCst) {
+                panic!("injected fault in fmi2DoStep");
+            }
             let before = inst.slave.solver_stats();
             let events = inst
                 .slave

@@ -42,10 +42,14 @@ pub fn contains(kind: Kind, p: *const std::ffi::c_void) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
+pub mod tests {
     use super::super::exports::*;
     use super::super::types::*;
     use std::ffi::CString;
+    use std::sync::atomic::AtomicBool;
+
+    /// Fault injection (tests only): the next fmi2DoStep panics inside.
+    pub static PANIC_IN_STEP: AtomicBool = AtomicBool::new(false);
 
     fn instantiate() -> fmi2Component {
         let entry = crate::registry::models()
@@ -109,6 +113,32 @@ mod tests {
             assert_eq!(fmi2Reset(c), FMI2_ERROR);
             assert_eq!(fmi2DoStep(c, 0.0, 1e-3, FMI2_TRUE), FMI2_ERROR);
             fmi2FreeInstance(c);
+        }
+    }
+
+    #[test]
+    fn after_a_panic_only_free_instance_is_allowed() {
+        let c = instantiate();
+        let vr = [0u32];
+        let mut x = [0.0];
+        // SAFETY: c is live until fmi2FreeInstance
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
+            assert_eq!(fmi2EnterInitializationMode(c), FMI2_OK);
+            assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);
+            assert_eq!(fmi2DoStep(c, 0.0, 1e-3, FMI2_TRUE), FMI2_OK);
+            PANIC_IN_STEP.store(true, std::sync::atomic::Ordering::SeqCst);
+            assert_eq!(fmi2DoStep(c, 1e-3, 1e-3, FMI2_TRUE), FMI2_FATAL);
+            // every later call is refused, a reset included
+            assert_eq!(fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()), FMI2_ERROR);
+            assert_eq!(fmi2DoStep(c, 1e-3, 1e-3, FMI2_TRUE), FMI2_ERROR);
+            assert_eq!(fmi2Reset(c), FMI2_ERROR);
+            assert_eq!(fmi2Terminate(c), FMI2_ERROR);
+            let mut s: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut s), FMI2_ERROR);
+            assert!(s.is_null());
+            fmi2FreeInstance(c);
+            assert!(!super::contains(super::Kind::Instance, c));
         }
     }
 }
