@@ -131,7 +131,7 @@
       <Real unit="m" displayUnit="mm" max="100" start="0.005"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="rerun_recording" valueReference="13" description="Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer, both joined by ; (file.rrd;rerun+http://...) = the file always and the viewer while it listens" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rerun_recording" valueReference="13" description="Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable: a file X.rrd there becomes X.&lt;model&gt;.&lt;instance&gt;.&lt;pid&gt;.&lt;n&gt;.rrd for each recording of each instance), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer, both joined by ; (file.rrd;rerun+http://...) = the file always and the viewer while it listens" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 15 -->

@@ -167,7 +167,7 @@ impl Var {
 }
 
 /// Descriptions of the recording options every model has (`@recording` rows).
-pub const RERUN_RECORDING_DOC: &str = "Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer, both joined by ; (file.rrd;rerun+http://...) = the file always and the viewer while it listens";
+pub const RERUN_RECORDING_DOC: &str = "Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable: a file X.rrd there becomes X.<model>.<instance>.<pid>.<n>.rrd for each recording of each instance), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer, both joined by ; (file.rrd;rerun+http://...) = the file always and the viewer while it listens";
 pub const RERUN_RECORDING_ID_DOC: &str = "Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together";
 pub const RERUN_ENTITY_ROOT_DOC: &str = "Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other (the instances send no blueprint; the ready layouts are viewer/layouts/<Model>.rbl)";
 

@@ -129,9 +129,16 @@ impl Instance {
             entity_root: string_param("rerun_entity_root"),
         };
         let env = std::env::var(target::ENV_VAR).ok();
+        let from_env = param.trim().is_empty();
         match target::resolve(&param, env) {
             Ok(None) => {}
             Ok(Some(t)) => {
+                // one environment variable, many instances: a file each
+                let t = if from_env {
+                    target::per_instance(t, self.slave.model_name(), &self.name)
+                } else {
+                    t
+                };
                 let (t, warning) = target::reachable(t);
                 if let Some(w) = warning {
                     self.warn(&format!("Rerun viewer: {w}"));

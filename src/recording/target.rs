@@ -19,6 +19,45 @@ pub enum Target {
     Both { file: String, url: String },
 }
 
+/// A file named by `HYDROSERVO_RERUN` serves every instance of every
+/// process that sees the variable: each recording an instance opens is a
+/// file of its own beside it, `<stem>.<model>.<instance>.<process id>.<n>.rrd`
+/// (n counts the recordings of the process, so a reset instance that records
+/// again keeps its earlier run; several writers of one file would corrupt
+/// it). A file given by the `rerun_recording` parameter is the host's choice
+/// and is kept as it is.
+pub fn per_instance(t: Target, model: &str, instance: &str) -> Target {
+    static SEQ: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = SEQ.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+    let own = |path: &str| {
+        let p = std::path::Path::new(path);
+        let stem = p
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("recording");
+        let safe: String = instance
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || "-_".contains(c) {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        let name = format!("{stem}.{model}.{safe}.{}.{n}.rrd", std::process::id());
+        p.with_file_name(name).to_string_lossy().into_owned()
+    };
+    match t {
+        Target::File(f) => Target::File(own(&f)),
+        Target::Both { file, url } => Target::Both {
+            file: own(&file),
+            url,
+        },
+        t => t,
+    }
+}
+
 /// A `Both` target whose viewer does not answer becomes its file alone,
 /// with the warning to give; other targets are returned as they are.
 pub fn reachable(t: Target) -> (Target, Option<String>) {
@@ -134,6 +173,25 @@ mod tests {
         assert!(resolve("a.rrd;b.rrd", None)
             .unwrap_err()
             .contains("joined by ';'"));
+    }
+
+    #[test]
+    fn the_environment_file_becomes_one_per_instance() {
+        let t = per_instance(
+            Target::File("/tmp/runs/shared.rrd".into()),
+            "FeedAxis",
+            "axis 1/x",
+        );
+        let want = format!(
+            "/tmp/runs/shared.FeedAxis.axis_1_x.{}.rrd",
+            std::process::id()
+        );
+        assert_eq!(t, Target::File(want));
+        let url = "rerun+http://127.0.0.1:9876/proxy".to_string();
+        assert_eq!(
+            per_instance(Target::Grpc(url.clone()), "M", "i"),
+            Target::Grpc(url)
+        );
     }
 
     #[test]

@@ -75,11 +75,13 @@ def test_recording_holds_every_series_one_row_per_step_equal_to_the_host_values(
 
 
 def test_environment_variable_switches_recording_on(valve, tmp_path, monkeypatch):
-    rrd = tmp_path / "env.rrd"
-    monkeypatch.setenv("HYDROSERVO_RERUN", str(rrd))
+    monkeypatch.setenv("HYDROSERVO_RERUN", str(tmp_path / "env.rrd"))
     run(valve, "", n=20)
-    assert rrd.exists() and rrd.stat().st_size > 0
-    assert verify(rrd)[0] == 0
+    # one file per instance beside the named one: env.<model>.<instance>.<pid>.<n>.rrd
+    files = list(tmp_path.glob(f"env.ServoValve.*.{os.getpid()}.*.rrd"))
+    assert len(files) == 1 and files[0].stat().st_size > 0, list(tmp_path.iterdir())
+    assert not (tmp_path / "env.rrd").exists()
+    assert verify(files[0])[0] == 0
 
 
 def test_unwritable_path_warns_and_changes_nothing(valve, tmp_path):
