@@ -177,16 +177,20 @@ mod tests {
 
     #[test]
     fn the_environment_file_becomes_one_per_instance() {
-        let t = per_instance(
-            Target::File("/tmp/runs/shared.rrd".into()),
-            "FeedAxis",
-            "axis 1/x",
+        let name = |t: Target| match t {
+            Target::File(f) => f,
+            t => panic!("{t:?}"),
+        };
+        let shared = || Target::File("/tmp/runs/shared.rrd".into());
+        let a = name(per_instance(shared(), "FeedAxis", "axis 1/x"));
+        let b = name(per_instance(shared(), "FeedAxis", "axis 1/x"));
+        // the model, the instance (made a safe name), the process, a number
+        let start = format!("/tmp/runs/shared.FeedAxis.axis_1_x.{}.", std::process::id());
+        assert!(a.starts_with(&start) && a.ends_with(".rrd"), "{a}");
+        assert!(
+            b.starts_with(&start) && a != b,
+            "a reset instance records anew: {a} {b}"
         );
-        let want = format!(
-            "/tmp/runs/shared.FeedAxis.axis_1_x.{}.rrd",
-            std::process::id()
-        );
-        assert_eq!(t, Target::File(want));
         let url = "rerun+http://127.0.0.1:9876/proxy".to_string();
         assert_eq!(
             per_instance(Target::Grpc(url.clone()), "M", "i"),
