@@ -13,6 +13,10 @@
 //! [`model_description`] (XML), [`recording`] (Rerun), [`fmi2`] (the C ABI,
 //! the only `unsafe`).
 
+// `unsafe` lives in `fmi2/` alone (it allows it there, with a SAFETY note
+// on every block); anywhere else it does not compile.
+#![deny(unsafe_code)]
+
 pub mod fmi2;
 pub mod hydraulics;
 pub mod model;

@@ -5,6 +5,7 @@
 //! Every entry point catches panics, so none crosses `extern "C"`.
 
 #![allow(non_camel_case_types, non_snake_case, clippy::missing_safety_doc)]
+#![allow(unsafe_code)]
 
 mod exports;
 mod instance;

@@ -6,6 +6,9 @@
 //! viewer when one is available (and a display is), otherwise prints the
 //! command. `list` shows the scenarios.
 
+// `unsafe` lives in the FMI host (`fmi2/`) alone
+#![deny(unsafe_code)]
+
 #[path = "../../fmu/src/cargo_env.rs"]
 mod cargo_env;
 mod debug;

@@ -10,6 +10,7 @@
 //! `build.rs` with the system C compiler).
 
 #![allow(non_camel_case_types, non_snake_case, dead_code)]
+#![allow(unsafe_code)]
 
 #[path = "../../../src/fmi2/types.rs"]
 pub mod types;
