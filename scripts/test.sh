@@ -22,11 +22,12 @@ declare -A why=(
     [mesa-vulkan-drivers]="software Vulkan for the headless Rerun screenshot test"
     [python3-venv]="python3 -m venv (the test command makes .venv)"
     [libc6-dev]="C headers for the C host test (tests/c/host.c)"
+    [valgrind]="memcheck of the C host session (tests/python/test_c_host.py)"
 )
 PY=${PYTHON:-python3}
 need=()
 if command -v dpkg >/dev/null 2>&1; then
-    for p in mesa-vulkan-drivers libc6-dev; do
+    for p in mesa-vulkan-drivers libc6-dev valgrind; do
         dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
     done
     "$PY" -c 'import ensurepip' >/dev/null 2>&1 || need+=(python3-venv)

@@ -34,7 +34,15 @@ pub fn insert(kind: Kind, p: *const std::ffi::c_void) {
 
 /// Take `p` back; false when it was not live (freed twice, or never ours).
 pub fn remove(kind: Kind, p: *const std::ffi::c_void) -> bool {
-    set(kind).remove(&(p as usize))
+    let mut s = set(kind);
+    let was = s.remove(&(p as usize));
+    if s.is_empty() {
+        // an emptied BTreeSet keeps its node: give it back, so a host that
+        // frees every instance and unloads the library has nothing of ours
+        // left allocated (valgrind: 0 bytes lost)
+        *s = BTreeSet::new();
+    }
+    was
 }
 
 pub fn contains(kind: Kind, p: *const std::ffi::c_void) -> bool {

@@ -287,3 +287,22 @@ def test_c_host_reproduces_fmpy(host_exe, servo_lib, servo_md, servo_unzipped, s
         assert y == pytest.approx(yr, rel=1e-9, abs=1e-300), f"step {k}"
         assert q == pytest.approx(qr, rel=1e-9, abs=1e-300), f"step {k}"
     assert [s[1:] for s in steps] == ref, "same binary, same inputs: expected identical numbers"
+
+
+def test_c_host_run_is_clean_under_valgrind(host_exe, servo_lib, servo_md, servo_unzipped, servo_vr):
+    """The whole C host session (instantiate, every call of the API including
+    refused ones, FMU states, 1000 steps, free, dlclose) under memcheck: no
+    invalid access, nothing of ours left allocated (no suppressions)."""
+    valgrind = shutil.which("valgrind")
+    if valgrind is None:
+        pytest.fail("valgrind not found (./scripts/test.sh installs it: apt-get install valgrind)")
+    vr = servo_vr
+    uri = pathlib.Path(servo_unzipped, "resources").as_uri()
+    r = subprocess.run(
+        [valgrind, "--leak-check=full", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=97",
+         str(host_exe), str(servo_lib), servo_md.guid, uri, str(vr["i_diff"]), str(vr["y_spool"]), str(vr["Q_A"])],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert r.returncode == 0, r.stderr[-4000:]
+    assert "ERROR SUMMARY: 0 errors" in r.stderr, r.stderr[-2000:]
+    assert r.stdout.splitlines()[-1] == "done"
