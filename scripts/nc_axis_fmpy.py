@@ -65,7 +65,18 @@ class Master:
             self.vr[name] = {v.name: v.valueReference for v in c.md.modelVariables}
             s = FMU2Slave(guid=c.md.guid, unzipDirectory=unzip,
                           modelIdentifier=c.md.coSimulation.modelIdentifier, instanceName=name)
-            s.instantiate()
+            try:
+                s.instantiate(loggingOn=False)
+            except Exception as e:
+                # the others are only instantiated: free them, nothing to terminate
+                for other in self.slaves.values():
+                    other.freeInstance()
+                self.slaves = {}
+                self.close()
+                raise ssp_system.CouplingError(
+                    f"component '{name}': {c.source} in {self.system.path.name} refused to instantiate ({e}); "
+                    "an FMU whose modelDescription.xml and binary come from different builds does (see its log above)"
+                ) from None
             self.slaves[name] = s
         self._used = False
         # per component: its input connections (end connector vr, start component, start vr)

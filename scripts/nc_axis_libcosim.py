@@ -48,7 +48,8 @@ def run(h=1e-3, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS):
         std = ssp_system.with_standard_prefixes(ssp, pathlib.Path(tmp) / pathlib.Path(ssp).name)
         ex = CosimExecution.from_ssp_file(str(std), step_size=_ns(h))
     except AssertionError as e:
-        raise RuntimeError(f"libcosim could not load {ssp}: {get_last_error_message()}") from e
+        sources = ", ".join(f"{n} = {c.source}" for n, c in system.components.items())
+        raise RuntimeError(f"libcosim could not load {ssp} ({sources}): {get_last_error_message()}") from e
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     index = {}

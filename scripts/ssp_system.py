@@ -226,6 +226,35 @@ def load(ssp_path, workdir=None) -> System:
         raise
 
 
+def _fmu_description(fmu, where):
+    """The FMU's model description, after checking that it is an FMU this
+    platform can load: a zip archive with modelDescription.xml and an ELF
+    shared object at binaries/linux64/<modelIdentifier>.so. Anything else is
+    a CouplingError naming `where` (an engine would fail later with a
+    message about a temporary file)."""
+    from fmpy import read_model_description
+
+    try:
+        with zipfile.ZipFile(fmu) as z:
+            names = set(z.namelist())
+            if "modelDescription.xml" not in names:
+                raise CouplingError(f"{where}: no modelDescription.xml in the FMU")
+            md = read_model_description(str(fmu))
+            ident = md.coSimulation.modelIdentifier if md.coSimulation else None
+            if ident is None:
+                raise CouplingError(f"{where}: not a co-simulation FMU")
+            so = f"binaries/linux64/{ident}.so"
+            if so not in names:
+                raise CouplingError(f"{where}: no {so} (no binary for this platform)")
+            head = z.read(so)[:18]
+    except zipfile.BadZipFile as e:
+        raise CouplingError(f"{where}: not a valid FMU (not a zip archive: {e}; truncated?)") from None
+    # ELF magic, and e_type (bytes 16-17, little endian) 3 = shared object
+    if head[:4] != b"\x7fELF" or len(head) < 18 or int.from_bytes(head[16:18], "little") != 3:
+        raise CouplingError(f"{where}: {so} is not a shared library")
+    return md
+
+
 def _load(ssp_path, workdir, own_dir):
     from fmpy import read_model_description
 
@@ -241,7 +270,7 @@ def _load(ssp_path, workdir, own_dir):
         fmu = workdir / source
         if not fmu.exists():
             raise CouplingError(f"component '{name}': {source} is not in {ssp_path.name}")
-        md = read_model_description(str(fmu))
+        md = _fmu_description(fmu, f"component '{name}': {source} in {ssp_path.name}")
         variables = {v.name: v for v in md.modelVariables}
         connectors = {}
         for k in c.findall("ssd:Connectors/ssd:Connector", NS):

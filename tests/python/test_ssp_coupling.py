@@ -202,3 +202,63 @@ def test_a_missing_archive_given_on_the_command_line_is_named(tmp_path):
                        capture_output=True, text=True, timeout=60)
     assert r.returncode != 0 and "nothing.ssp: no such SSP archive" in r.stderr, r.stderr
     assert not (tmp_path / "demo.rrd").exists()
+
+
+def _with_axis_fmu(tmp_path, name, edit):
+    """NCAxis.ssp with resources/FeedAxis.fmu replaced by edit(bytes) (None: left out)."""
+    out = tmp_path / name
+    with zipfile.ZipFile(SSP) as src, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "resources/FeedAxis.fmu":
+                data = edit(data)
+                if data is None:
+                    continue
+            dst.writestr(item, data)
+    return out
+
+
+def _inner(pred, change):
+    """An FMU (bytes) with the entries matching `pred` changed."""
+    import io
+
+    def edit(data):
+        buf = io.BytesIO()
+        with zipfile.ZipFile(io.BytesIO(data)) as s, zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as d:
+            for it in s.infolist():
+                x = s.read(it)
+                d.writestr(it, change(x) if pred(it.filename) else x)
+        return buf.getvalue()
+    return edit
+
+
+BAD_FILES = {
+    # case: (edit of FeedAxis.fmu, what the Python engines say, what the Rust demo says)
+    "missing fmu": (lambda d: None, "resources/FeedAxis.fmu is not in", "resources/FeedAxis.fmu"),
+    "truncated fmu": (lambda d: d[:1000], "not a valid FMU (not a zip archive", "not a zip archive"),
+    "not a shared library": (_inner(lambda n: n.endswith(".so"), lambda x: b"not an ELF file"),
+                             "binaries/linux64/FeedAxis.so is not a shared library", "cannot load"),
+    "wrong guid": (_inner(lambda n: n == "modelDescription.xml",
+                          lambda x: x.replace(b'guid="{', b'guid="{0000')),
+                   "refused to instantiate", "matches no model of this binary"),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD_FILES))
+def test_a_bad_fmu_file_is_named_by_every_engine_and_nothing_is_left_half(case, tmp_path):
+    edit, python_says, rust_says = BAD_FILES[case]
+    ssp = _with_axis_fmu(tmp_path, "bad.ssp", edit)
+    with pytest.raises(ssp_system.CouplingError) as e:
+        nc_axis_fmpy.run(1e-3, 0.01, ssp)
+    assert python_says in str(e.value) and "FeedAxis.fmu" in str(e.value), str(e.value)
+    with pytest.raises((ssp_system.CouplingError, RuntimeError)) as e:
+        nc_axis_libcosim.run(1e-3, 0.01, ssp)
+    assert "FeedAxis.fmu" in str(e.value), str(e.value)
+    out = tmp_path / "out"
+    r = subprocess.run([str(viewer_binary()), "demo", str(ssp), "--out", str(out), "--no-open"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode != 0
+    assert "component axis (resources/FeedAxis.fmu)" in r.stderr or "resources/FeedAxis.fmu" in r.stderr, r.stderr
+    assert rust_says in r.stderr, r.stderr
+    # nothing half written: no demo.rrd, no recording parts
+    assert not out.exists() or not list(out.glob("*.rrd")), list(out.iterdir())

@@ -52,7 +52,10 @@ impl<'f> Master<'f> {
                 .iter()
                 .map(|(k, v)| (k.as_str(), v.clone()))
                 .collect();
-            insts.push(fmu.initializing(&c.name, &refs, sys.start, sys.stop)?);
+            let inst = fmu
+                .initializing(&c.name, &refs, sys.start, sys.stop)
+                .map_err(|e| format!("component {} ({}): {e}", c.name, c.source))?;
+            insts.push(inst);
         }
         let links = sys
             .connections

@@ -164,6 +164,8 @@ fn bindings(
 /// One FMU of the system.
 pub struct Component {
     pub name: String,
+    /// Its `source` in the SSD (`resources/FeedAxis.fmu`), for messages.
+    pub source: String,
     /// The extracted `.fmu` file.
     pub fmu: PathBuf,
     /// Its model name (the file stem: `resources/ServoValve.fmu` → ServoValve).
@@ -236,7 +238,18 @@ pub fn load_with_fmus(ssp: &Path) -> Result<(System, Vec<crate::host::Fmu>), Str
         let fmus = sys
             .components
             .iter()
-            .map(|c| crate::host::Fmu::load_path(&c.fmu, &c.model))
+            .map(|c| {
+                crate::host::Fmu::load_path(&c.fmu, &c.model)
+                    // the message names the archive's entry, not our unpacked copy
+                    .map_err(|e| {
+                        format!(
+                            "component {} ({}): {}",
+                            c.name,
+                            c.source,
+                            e.replace(&c.fmu.display().to_string(), &c.source)
+                        )
+                    })
+            })
             .collect::<Result<Vec<_>, _>>()?;
         sys.check_against(&fmus)?;
         Ok((sys, fmus))
@@ -308,6 +321,7 @@ pub fn load(ssp: &Path, dir: &Path) -> Result<System, String> {
             ));
         }
         components.push(Component {
+            source: source.to_string(),
             name,
             fmu,
             model: stem,

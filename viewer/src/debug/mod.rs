@@ -107,6 +107,7 @@ fn load_system(path: &Path) -> Result<(ssp::System, Vec<Fmu>), String> {
         let name = fmu.md.model_name.clone();
         let sys = ssp::System {
             components: vec![ssp::Component {
+                source: path.display().to_string(),
                 name,
                 fmu: path.to_path_buf(),
                 model: stem,
