@@ -48,6 +48,26 @@ OUTPUTS = [
 ]
 
 
+def keep_fmpy_logger_alive():
+    """Point fmpy's native logger proxy at a logger that lives as long as the
+    process. fmpy keeps one global target for the proxy that formats the
+    FMUs' variadic messages; `simulate_fmu(logger=...)` sets it to a callback
+    that is freed when simulate_fmu returns, and the next message any FMU
+    logs through fmpy's default callbacks then jumps into freed memory
+    (a segmentation fault). Called before every instantiation."""
+    from ctypes import byref
+
+    import fmpy.logging
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
+
+    # kept on fmpy's module (not on this one, which dask pickles by value)
+    live = getattr(fmpy.logging, "_hydroservo_live_callbacks", None)
+    if live is None:
+        live = fmpy.logging._hydroservo_live_callbacks = fmi2CallbackFunctions()
+    live.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+    fmpy.logging.addLoggerProxy(byref(live))
+
+
 class Master:
     """Fixed-step co-simulation of an SSP system with fmpy."""
 
@@ -59,6 +79,7 @@ class Master:
         self._unzipped = []
         from fmpy import extract
 
+        keep_fmpy_logger_alive()
         for name, c in self.system.components.items():
             unzip = extract(str(c.fmu))
             self._unzipped.append(unzip)

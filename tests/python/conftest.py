@@ -94,3 +94,17 @@ def log():
     yield rec
     # hand the proxy back to fmpy's printing logger for tests in other files
     restore_print_logger()
+
+
+@pytest.fixture(autouse=True)
+def _fmpy_logger_stays_alive():
+    """After each test: fmpy's logger proxy points at a live logger again (a
+    test that passed `logger=` to simulate_fmu leaves it pointing at a freed
+    callback; see scripts/nc_axis_fmpy.keep_fmpy_logger_alive)."""
+    yield
+    import sys
+
+    sys.path.insert(0, str(REPO / "scripts"))
+    import nc_axis_fmpy
+
+    nc_axis_fmpy.keep_fmpy_logger_alive()
