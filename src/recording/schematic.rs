@@ -344,6 +344,36 @@ pub fn for_model(model: &str) -> Option<Draw> {
 mod tests {
     use super::*;
 
+    /// A schematic reads its values by name, and a name the model does not
+    /// have would read 0.0 silently (a rename would leave a frozen drawing).
+    /// Every name each drawing asks for must be a Real variable of its model.
+    #[test]
+    fn every_name_a_schematic_reads_is_a_real_variable_of_its_model() {
+        use crate::variables::VarType;
+        for entry in crate::registry::models() {
+            let Some(draw) = for_model(entry.name) else {
+                continue;
+            };
+            let asked = std::cell::RefCell::new(Vec::new());
+            draw(&|n: &str| {
+                asked.borrow_mut().push(n.to_string());
+                1.0
+            });
+            let asked = asked.into_inner();
+            assert!(asked.len() > 3, "{}: {asked:?}", entry.name);
+            for n in &asked {
+                assert!(
+                    entry
+                        .variables
+                        .iter()
+                        .any(|v| v.name == n && v.var_type() == VarType::Real),
+                    "{} schematic reads '{n}', which is not a Real variable of the model",
+                    entry.name
+                );
+            }
+        }
+    }
+
     #[test]
     fn valve_schematic_moves_with_the_state() {
         let at = |x: f64, y: f64| {
