@@ -53,39 +53,13 @@ pub fn contains(kind: Kind, p: *const std::ffi::c_void) -> bool {
 pub mod tests {
     use super::super::exports::*;
     use super::super::types::*;
-    use std::ffi::CString;
     use std::sync::atomic::AtomicBool;
 
     /// Fault injection (tests only): the next fmi2DoStep panics inside.
     pub static PANIC_IN_STEP: AtomicBool = AtomicBool::new(false);
 
     fn instantiate() -> fmi2Component {
-        let entry = crate::registry::models()
-            .into_iter()
-            .next()
-            .expect("a model");
-        let guid = CString::new((entry.token)()).expect("token");
-        let cb = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        };
-        // SAFETY: valid strings and callbacks for the call
-        let c = unsafe {
-            fmi2Instantiate(
-                c"live".as_ptr(),
-                FMI2_COSIMULATION,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &cb,
-                FMI2_FALSE,
-                FMI2_FALSE,
-            )
-        };
-        assert!(!c.is_null());
-        c
+        super::super::local::instantiate("ServoValve", "live").expect("instantiate")
     }
 
     #[test]

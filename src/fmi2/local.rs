@@ -20,39 +20,50 @@ fn check(status: fmi2Status, what: &str) -> Result<(), String> {
     }
 }
 
+/// `fmi2Instantiate` of model `model` (by name) as `name`, without a host
+/// logger: the raw handle (also for the FMI layer's own unit tests).
+pub(crate) fn instantiate(model: &str, name: &str) -> Result<fmi2Component, String> {
+    let entry = crate::registry::models()
+        .into_iter()
+        .find(|m| m.name == model)
+        .ok_or_else(|| format!("no model {model}"))?;
+    let guid = CString::new((entry.token)()).map_err(|e| e.to_string())?;
+    let cname = CString::new(name).map_err(|e| e.to_string())?;
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    // SAFETY: all pointers are valid for the duration of the call; the
+    // instance copies what it keeps.
+    let c = unsafe {
+        fmi2Instantiate(
+            cname.as_ptr(),
+            FMI2_COSIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            FMI2_FALSE,
+            FMI2_FALSE,
+        )
+    };
+    if c.is_null() {
+        return Err("fmi2Instantiate failed".into());
+    }
+    Ok(c)
+}
+
 impl LocalInstance {
     /// Instantiate model `model` (by name) as `name`, without a host logger.
     pub fn new(model: &str, name: &str) -> Result<Self, String> {
-        let entry = crate::registry::models()
+        let c = instantiate(model, name)?;
+        let vrs = crate::registry::models()
             .into_iter()
             .find(|m| m.name == model)
-            .ok_or_else(|| format!("no model {model}"))?;
-        let guid = CString::new((entry.token)()).map_err(|e| e.to_string())?;
-        let cname = CString::new(name).map_err(|e| e.to_string())?;
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        };
-        // SAFETY: all pointers are valid for the duration of the call; the
-        // instance copies what it keeps.
-        let c = unsafe {
-            fmi2Instantiate(
-                cname.as_ptr(),
-                FMI2_COSIMULATION,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &callbacks,
-                FMI2_FALSE,
-                FMI2_FALSE,
-            )
-        };
-        if c.is_null() {
-            return Err("fmi2Instantiate failed".into());
-        }
-        let vrs = entry.variables.iter().map(|v| (v.name, v.vr)).collect();
+            .map(|m| m.variables.iter().map(|v| (v.name, v.vr)).collect())
+            .unwrap_or_default();
         Ok(LocalInstance { c, vrs })
     }
 
