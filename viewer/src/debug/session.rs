@@ -72,6 +72,16 @@ pub struct Session<'f> {
     branches: Vec<(String, u64, Option<SystemCheckpoint>)>,
 }
 
+/// The value of `t` as a number (Integers and Booleans too).
+fn number(m: &mut Master, t: &Target) -> Result<f64, String> {
+    match m.insts[t.ci].value(&t.var)? {
+        Value::Real(x) => Ok(x),
+        Value::Int(i) => Ok(i as f64),
+        Value::Bool(b) => Ok(f64::from(u8::from(b))),
+        Value::Str(_) => Err(format!("{} is a String, not a number", t.text)),
+    }
+}
+
 /// A time for people: nine decimals at most, no float noise (3.01, not
 /// 3.0100000000000002).
 fn secs(t: f64) -> String {
@@ -200,12 +210,7 @@ impl<'f> Session<'f> {
     }
 
     fn real(&mut self, t: &Target) -> Result<f64, String> {
-        match self.m.insts[t.ci].value(&t.var)? {
-            Value::Real(x) => Ok(x),
-            Value::Int(i) => Ok(i as f64),
-            Value::Bool(b) => Ok(f64::from(u8::from(b))),
-            Value::Str(_) => Err(format!("{} is a String, not a number", t.text)),
-        }
+        number(&mut self.m, t)
     }
 
     /// "name = 12.3456 um [1.23456e-5 m]" (the SI value exact).
@@ -272,7 +277,7 @@ impl<'f> Session<'f> {
     /// Look at every breakpoint at the current point; the hits' reports.
     fn check_breaks(&mut self, prev_t: f64, events: &[Vec<String>]) -> Result<Vec<String>, String> {
         let t_now = self.m.t();
-        let mut hits = Vec::new();
+        let (mut hits, mut seen) = (Vec::new(), Vec::new());
         for i in 0..self.breaks.len() {
             if !self.breaks[i].enabled {
                 continue;
@@ -297,10 +302,11 @@ impl<'f> Session<'f> {
                     }
                 }
                 Kind::When { t, cond, threshold } => {
-                    let (t, cond, thr) = ((**t).clone(), cond.clone(), *threshold);
-                    let v = self.real(&t)?;
+                    // borrowed, not copied: this runs after every step
+                    let (v, thr) = (number(&mut self.m, t)?, *threshold);
                     let held = cond.op.holds(v, thr);
-                    if let (true, Some((pv, false))) = (held, self.breaks[i].prev) {
+                    let b = &self.breaks[i];
+                    if let (true, Some((pv, false))) = (held, b.prev) {
                         let md = &self.fmus[t.ci].md;
                         let (d, u) = md.in_unit(&t.var, v, cond.unit.as_deref());
                         let cross = if v != pv {
@@ -320,9 +326,12 @@ impl<'f> Session<'f> {
                             ),
                         ));
                     }
-                    self.breaks[i].prev = Some((v, held));
+                    seen.push((i, v, held));
                 }
             }
+        }
+        for (i, v, held) in seen {
+            self.breaks[i].prev = Some((v, held));
         }
         let mut out = Vec::new();
         for (i, text) in hits {
@@ -336,9 +345,9 @@ impl<'f> Session<'f> {
     fn seed_breaks(&mut self) -> Result<(), String> {
         for i in 0..self.breaks.len() {
             if let Kind::When { t, cond, threshold } = &self.breaks[i].kind {
-                let (t, op, thr) = ((**t).clone(), cond.op, *threshold);
-                let v = self.real(&t)?;
-                self.breaks[i].prev = Some((v, op.holds(v, thr)));
+                let v = number(&mut self.m, t)?;
+                let held = cond.op.holds(v, *threshold);
+                self.breaks[i].prev = Some((v, held));
             }
         }
         Ok(())
