@@ -295,3 +295,54 @@ def test_regimes_from_the_fmus_events_are_recorded(tmp_path):
     # the first time the valve is stuck is where `break on stick` stopped
     t_on = [t.total_seconds() for t, x in zip(rows["sim_time"], rows[col]) if float(x[-1]) == 1.0]
     assert min(t_on) == pytest.approx(first_stick)
+
+
+def test_the_other_commands_do_what_they_say(tmp_path):
+    (tmp_path / "more.hsdbg").write_text("print axis.x_ref\n")
+    r = debug(tmp_path, f"""
+display axis.x_table
+step 10
+undisplay 1
+step 1
+info axis
+help
+break at 0.05
+disable 1
+step 100
+enable 1
+run
+break at 0.08
+continue
+reverse-continue
+force valve.i_diff 5 mA
+step 3
+print valve.i_diff
+release valve.i_diff
+step 1
+print valve.i_diff
+source {tmp_path / "more.hsdbg"}
+branch b
+step 2
+switch main
+info branches
+""")
+    assert r.returncode == 0, r.stdout + r.stderr
+    b = blocks(r.stdout)
+    out = {i: "\n".join(lines) for i, (_, lines) in enumerate(b)}
+    assert "1: axis.x_table = " in out[1] and "1: axis" not in out[3]          # display, undisplay
+    assert out[4].startswith("axis: FeedAxis (") and "x_table" in out[4] and "output" in out[4]
+    synopses = [x.strip().split()[0] for x in b[5][1]]                          # help: every command
+    for name in ("step", "continue", "run", "break", "print", "set", "force", "checkpoint",
+                 "reverse-step", "reverse-continue", "branch", "switch", "save-state", "expect", "quit"):
+        assert name in synopses, (name, synopses)
+    assert "Breakpoint" not in out[8] and step_of(b[8][1]) == 111               # disabled: no stop
+    assert "Breakpoint 1: t = 0.05 s" in out[10] and step_of(b[10][1]) == 50     # run: from 0, enabled again
+    assert step_of(b[12][1]) == 80 and "Breakpoint 2" in out[12]
+    assert step_of(b[13][1]) == 50                                               # reverse-continue
+    forced = values(b[16][1])["valve.i_diff"]
+    assert forced == pytest.approx(5e-3, rel=1e-12)                              # held against the connection
+    assert values(b[19][1])["valve.i_diff"] != forced                            # released: the axis drives it
+    # source: the file's command runs, echoed, as the next entry
+    assert b[21][0] == "print axis.x_ref" and "axis.x_ref = " in out[21]
+    assert step_of(b[24][1]) == 54                                               # switch: back where main was
+    assert "* main" in out[25] and "  b " in out[25]

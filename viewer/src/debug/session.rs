@@ -90,6 +90,7 @@ fn secs(t: f64) -> String {
 }
 
 /// What a command asks the caller to do besides printing.
+#[derive(Debug)]
 pub enum Flow {
     Done,
     Source(String),
@@ -876,3 +877,7 @@ impl<'f> Session<'f> {
         })
     }
 }
+
+#[cfg(test)]
+#[path = "session_tests.rs"]
+mod tests;
