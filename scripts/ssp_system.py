@@ -256,8 +256,6 @@ def _fmu_description(fmu, where):
 
 
 def _load(ssp_path, workdir, own_dir):
-    from fmpy import read_model_description
-
     with zipfile.ZipFile(ssp_path) as zf:
         zf.extractall(workdir)
     root = ET.parse(workdir / "SystemStructure.ssd").getroot()

@@ -158,7 +158,6 @@ def test_a_live_viewer_receives_the_session(tmp_path):
     with --connect: its screenshot (asked for through the viewer client)
     shows the plots and the breakpoint hit in the session log."""
     import matplotlib.image as mpimg
-    import numpy as np
     from rerun.experimental import ViewerClient
 
     from recording_util import free_port

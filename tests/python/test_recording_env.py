@@ -6,8 +6,6 @@ in one fmpy process, in libcosim and across dask workers."""
 import os
 import sys
 
-import pytest
-
 from conftest import FMU_DIR, REPO
 from recording_util import read, verify
 
