@@ -1,5 +1,7 @@
 //! The shared laws of oil hydraulics, SI units.
 
+#![forbid(unsafe_code)]
+
 /// Signed square root with a finite slope at zero: exactly `sgn(dp)·√|dp|`
 /// for |dp| ≥ `delta`, and the odd cubic √δ·(5z − z³)/4 (z = dp/δ) inside,
 /// which matches value and slope at |dp| = δ (C¹) and has the finite slope

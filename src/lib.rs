@@ -14,7 +14,8 @@
 //! the only `unsafe`).
 
 // `unsafe` lives in `fmi2/` alone (it allows it there, with a SAFETY note
-// on every block); anywhere else it does not compile.
+// on every block, checked by clippy); every other module forbids it in its
+// own file (`#![forbid(unsafe_code)]`, which no inner `allow` can lift).
 #![deny(unsafe_code)]
 
 pub mod fmi2;

@@ -1,5 +1,7 @@
 //! The trait every model implements, independent of FMI.
 
+#![forbid(unsafe_code)]
+
 use crate::solver::SolverStats;
 use crate::variables::{Store, Value, Var};
 use serde::{de::DeserializeOwned, Serialize};

@@ -1,5 +1,7 @@
 //! modelDescription.xml, written from a model's variable table.
 
+#![forbid(unsafe_code)]
+
 use crate::model::Model;
 use crate::simulation::Simulation;
 use crate::units::{unit, UNITS};

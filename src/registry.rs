@@ -1,5 +1,7 @@
 //! The models this one cdylib serves, found by instantiation token or name.
 
+#![forbid(unsafe_code)]
+
 use crate::model::{Event, Model};
 use crate::model_description::model_description;
 use crate::models::feed_axis::FeedAxis;
@@ -147,6 +149,8 @@ pub struct ModelEntry {
     pub doc_generated: fn() -> String,
     pub description: &'static str,
     pub variables: &'static [Var],
+    /// Inputs whose host derivatives the model uses (canInterpolateInputs).
+    pub interpolated_inputs: &'static [u32],
 }
 
 fn entry<M: Model>() -> ModelEntry {
@@ -159,6 +163,7 @@ fn entry<M: Model>() -> ModelEntry {
         doc_generated: M::doc_generated,
         description: M::DESCRIPTION,
         variables: M::VARIABLES,
+        interpolated_inputs: M::INTERPOLATED_INPUTS,
     }
 }
 

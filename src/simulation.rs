@@ -3,6 +3,8 @@
 //! FMU state snapshots. The `fmi2` module only converts C arguments and
 //! forwards here, so tests and Rust hosts get the same behaviour as C hosts.
 
+#![forbid(unsafe_code)]
+
 use crate::model::{Event, Model};
 use crate::variables::fnv1a;
 use crate::variables::{interface_token, Causality, Store, Value, VarType, Variability};
@@ -445,7 +447,15 @@ impl<M: Model> Simulation<M> {
             return Err(CallError::new("fmi2DoStep: model not initialised"));
         };
         let mut events = Vec::new();
-        match model.do_step(&self.store, self.time, h, &mut events) {
+        #[cfg(test)]
+        let result = if fault::FAIL_IN_STEP.replace(false) {
+            Err("injected solver failure (test only)".to_string())
+        } else {
+            model.do_step(&self.store, self.time, h, &mut events)
+        };
+        #[cfg(not(test))]
+        let result = model.do_step(&self.store, self.time, h, &mut events);
+        match result {
             Ok(()) => {
                 self.time = t + h;
                 model.write_outputs(&mut self.store, self.time);
@@ -559,6 +569,17 @@ impl<M: Model> Simulation<M> {
             return Err(bad("variable count mismatch"));
         }
         Ok(state)
+    }
+}
+
+/// Fault injection for tests of the failure paths.
+#[cfg(test)]
+pub mod fault {
+    use std::cell::Cell;
+
+    thread_local! {
+        /// This thread's next fmi2DoStep fails as a solver failure would.
+        pub static FAIL_IN_STEP: Cell<bool> = const { Cell::new(false) };
     }
 }
 

@@ -3,6 +3,8 @@
 //! The papers use gravitational cgs units (kgf, cm, s). Everything inside the
 //! models is SI; conversion happens only where parameters are defined.
 
+#![forbid(unsafe_code)]
+
 /// Standard gravity [m/s²]; 1 kgf = 9.80665 N.
 pub const G0: f64 = 9.806_65;
 /// 1 kgf in N.

@@ -4,6 +4,8 @@
 //! the `modelDescription.xml`, the generated documentation and the log entity
 //! paths. Nothing else keeps a list of variables.
 
+#![forbid(unsafe_code)]
+
 use serde::{Deserialize, Serialize};
 
 /// FMI 2.0 causality.

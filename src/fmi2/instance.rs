@@ -51,10 +51,14 @@ pub fn log_raw(
     category: &str,
     msg: &str,
 ) {
+    #[cfg(test)]
+    tests::LOGGED.with(|l| l.borrow_mut().push((status, msg.to_string())));
     let Some(logger) = cb.logger else { return };
     let cat = CString::new(category).unwrap_or_default();
     let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
     // "%s" so a '%' in the message is never read as a format directive
+    // SAFETY: the host's logger, called with its declared arguments: two
+    // NUL-terminated strings that outlive the call, a format and one string
     unsafe {
         logger(
             cb.componentEnvironment,
@@ -260,4 +264,20 @@ pub fn categories_when(on: bool) -> [bool; LOG_CATEGORIES.len()] {
         }
     }
     c
+}
+
+#[cfg(test)]
+pub mod tests {
+    use super::fmi2Status;
+    use std::cell::RefCell;
+
+    thread_local! {
+        /// Every message this thread's calls sent towards a host logger.
+        pub static LOGGED: RefCell<Vec<(fmi2Status, String)>> = const { RefCell::new(Vec::new()) };
+    }
+
+    /// Take the messages logged so far on this thread.
+    pub fn take_logged() -> Vec<(fmi2Status, String)> {
+        LOGGED.with(|l| std::mem::take(&mut *l.borrow_mut()))
+    }
 }

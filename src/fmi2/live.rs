@@ -52,13 +52,34 @@ pub fn contains(kind: Kind, p: *const std::ffi::c_void) -> bool {
 #[cfg(test)]
 pub mod tests {
     use super::super::exports::*;
+    use super::super::instance::tests::take_logged;
     use super::super::types::*;
-    use std::sync::atomic::AtomicBool;
+    use std::cell::Cell;
 
-    /// Fault injection (tests only): the next fmi2DoStep panics inside.
-    pub static PANIC_IN_STEP: AtomicBool = AtomicBool::new(false);
+    thread_local! {
+        /// Fault injection (tests only): this thread's next fmi2DoStep panics inside.
+        pub static PANIC_IN_STEP: Cell<bool> = const { Cell::new(false) };
+    }
+
+    /// Keep the injected panics out of the test output (others still print).
+    pub fn quiet_injected_panics() {
+        static ONCE: std::sync::Once = std::sync::Once::new();
+        ONCE.call_once(|| {
+            let default = std::panic::take_hook();
+            std::panic::set_hook(Box::new(move |info| {
+                let injected = info
+                    .payload()
+                    .downcast_ref::<&str>()
+                    .is_some_and(|s| s.starts_with("injected fault"));
+                if !injected {
+                    default(info);
+                }
+            }));
+        });
+    }
 
     fn instantiate() -> fmi2Component {
+        quiet_injected_panics();
         super::super::local::instantiate("ServoValve", "live").expect("instantiate")
     }
 
@@ -109,9 +130,17 @@ pub mod tests {
             assert_eq!(fmi2EnterInitializationMode(c), FMI2_OK);
             assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);
             assert_eq!(fmi2DoStep(c, 0.0, 1e-3, FMI2_TRUE), FMI2_OK);
-            PANIC_IN_STEP.store(true, std::sync::atomic::Ordering::SeqCst);
+            take_logged();
+            PANIC_IN_STEP.set(true);
             assert_eq!(fmi2DoStep(c, 1e-3, 1e-3, FMI2_TRUE), FMI2_FATAL);
-            // every later call is refused, a reset included
+            let logged = take_logged();
+            assert!(
+                logged
+                    .iter()
+                    .any(|(s, m)| *s == FMI2_FATAL && m.contains("injected fault")),
+                "{logged:?}"
+            );
+            // every later call is refused, a reset included, each with a reason
             assert_eq!(fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()), FMI2_ERROR);
             assert_eq!(fmi2DoStep(c, 1e-3, 1e-3, FMI2_TRUE), FMI2_ERROR);
             assert_eq!(fmi2Reset(c), FMI2_ERROR);
@@ -119,6 +148,11 @@ pub mod tests {
             let mut s: fmi2FMUstate = std::ptr::null_mut();
             assert_eq!(fmi2GetFMUstate(c, &mut s), FMI2_ERROR);
             assert!(s.is_null());
+            let logged = take_logged();
+            assert_eq!(logged.len(), 5, "{logged:?}");
+            assert!(logged
+                .iter()
+                .all(|(s, m)| *s == FMI2_ERROR && m.contains("Fatal state")));
             fmi2FreeInstance(c);
             assert!(!super::contains(super::Kind::Instance, c));
         }

@@ -77,8 +77,8 @@ impl LocalInstance {
 
     pub fn set_real(&mut self, name: &str, value: f64) -> Result<(), String> {
         let vr = self.vr(name)?;
-        // SAFETY: `c` is a live instance; one-element arrays.
         check(
+            // SAFETY: `c` is a live instance; one-element arrays.
             unsafe { fmi2SetReal(self.c, &vr, 1, &value) },
             "fmi2SetReal",
         )
@@ -88,8 +88,8 @@ impl LocalInstance {
         let vr = self.vr(name)?;
         let s = CString::new(value).map_err(|e| e.to_string())?;
         let p = s.as_ptr();
-        // SAFETY: as above; the string outlives the call.
         check(
+            // SAFETY: as above; the string outlives the call.
             unsafe { fmi2SetString(self.c, &vr, 1, &p) },
             "fmi2SetString",
         )
@@ -98,8 +98,8 @@ impl LocalInstance {
     pub fn get_real(&mut self, name: &str) -> Result<f64, String> {
         let vr = self.vr(name)?;
         let mut v = 0.0;
-        // SAFETY: as above.
         check(
+            // SAFETY: as above.
             unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) },
             "fmi2GetReal",
         )?;

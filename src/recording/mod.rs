@@ -9,6 +9,8 @@
 //! `sim_time` timeline. Without the `rerun` cargo feature, opening fails with
 //! a clear message and the simulation runs unchanged.
 
+#![forbid(unsafe_code)]
+
 pub mod buffer;
 pub mod schematic;
 #[cfg(feature = "rerun")]

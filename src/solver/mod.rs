@@ -44,6 +44,8 @@
 //! Everything lives on the stack (`nalgebra` fixed-size types); the step loop
 //! performs no heap allocation.
 
+#![forbid(unsafe_code)]
+
 mod rodas4;
 
 #[cfg(test)]

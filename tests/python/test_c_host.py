@@ -306,3 +306,60 @@ def test_c_host_run_is_clean_under_valgrind(host_exe, servo_lib, servo_md, servo
     assert r.returncode == 0, r.stderr[-4000:]
     assert "ERROR SUMMARY: 0 errors" in r.stderr, r.stderr[-2000:]
     assert r.stdout.splitlines()[-1] == "done"
+
+
+# ---------------------------------------------------------------- many instances under memcheck
+
+LOOP_C = REPO / "tests" / "c" / "loop_host.c"
+LOOPS = 1000
+
+
+@pytest.fixture(scope="session")
+def loop_exe(gcc, fmpy_c_code, include_dir, tmp_path_factory):
+    d = tmp_path_factory.mktemp("loophost")
+    exe = d / "loop_host"
+    r = compile_c(gcc, [*CFLAGS, *includes(fmpy_c_code, include_dir), str(LOOP_C), "-o", str(exe), "-ldl"], d)
+    assert r.returncode == 0, f"loop_host.c does not build:\n{r.stderr}"
+    return exe
+
+
+def _model_args():
+    """guid and the value reference of rerun_recording for each of the three models."""
+    from fmpy import read_model_description
+
+    args = []
+    for model in ("ServoValve", "HydrostaticGuide", "FeedAxis"):
+        md = read_model_description(str(FMU_DIR / f"{model}.fmu"))
+        vr = next(v.valueReference for v in md.modelVariables if v.name == "rerun_recording")
+        args += [md.guid, str(vr)]
+    return args
+
+
+@pytest.mark.parametrize("recording", ["off", "on"])
+def test_thousand_instances_leave_nothing_behind_under_valgrind(recording, loop_exe, servo_lib, tmp_path):
+    """1000 × (instantiate, setup, init, 20 steps, FMU state, terminate,
+    free), the three models in turn, then dlclose — with each instance's
+    Rerun recording off and on (a file each time): memcheck finds no invalid
+    access and no definitely or indirectly lost byte. No suppressions: the
+    recording's threads are joined and its buffers freed at fmi2FreeInstance."""
+    valgrind = shutil.which("valgrind")
+    if valgrind is None:
+        pytest.fail("valgrind not found (./scripts/test.sh installs it: apt-get install valgrind)")
+    rec = str(tmp_path / "loop.rrd") if recording == "on" else "-"
+    r = subprocess.run(
+        [valgrind, "--leak-check=full", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=97",
+         str(loop_exe), str(servo_lib), str(LOOPS), rec, *_model_args()],
+        capture_output=True, text=True, timeout=1800,
+    )
+    assert r.returncode == 0, r.stderr[-4000:]
+    assert "ERROR SUMMARY: 0 errors" in r.stderr, r.stderr[-2000:]
+    assert r.stdout.splitlines()[-1] == f"done {LOOPS}"
+    leaks = re.search(r"definitely lost: ([\d,]+) bytes.*?indirectly lost: ([\d,]+) bytes", r.stderr, re.S)
+    if leaks:  # memcheck prints the summary only when something is still allocated
+        assert leaks.group(1) == "0" and leaks.group(2) == "0", r.stderr[-2000:]
+    if recording == "on":
+        # the last instance's recording is complete and valid
+        from recording_util import verify
+
+        rc, out = verify(tmp_path / "loop.rrd")
+        assert rc == 0, out

@@ -1,0 +1,234 @@
+//! FMU states: get/set/free, serialisation, and the (unprovided)
+//! directional derivatives. An `fmi2FMUstate` is a `Box<StateBox>` known to
+//! the registry of live handles until fmi2FreeFMUstate.
+
+use super::call::{call, ok, slice, slice_mut};
+use super::instance::{StateBox, STATE_MAGIC};
+use super::live::{self, Kind};
+use super::types::*;
+use crate::simulation::CallError;
+use libc::size_t;
+use std::any::Any;
+
+/// The live state behind `s`, refused unless the registry knows it.
+///
+/// # Safety
+/// The reference is used within one exported call; fmi2FreeFMUstate takes
+/// the handle out of the registry before freeing it.
+unsafe fn state_box<'a>(s: fmi2FMUstate) -> Result<&'a mut StateBox, CallError> {
+    if s.is_null() {
+        return Err(CallError::new("FMU state is NULL"));
+    }
+    if !live::contains(Kind::State, s) {
+        return Err(CallError::new(
+            "pointer is not a live FMU state of this library (freed, or never given out)",
+        ));
+    }
+    // SAFETY: in the registry, so a Box<StateBox> this library allocated
+    // and has not freed
+    let b = unsafe { &mut *(s as *mut StateBox) };
+    if b.magic != STATE_MAGIC {
+        return Err(CallError::new(
+            "pointer is not an FMU state of this library",
+        ));
+    }
+    Ok(b)
+}
+
+/// Store `data` into `*slot`: a new state when `*slot` is NULL, else the
+/// host's existing state is overwritten (FMI 2.0 §2.1.8).
+///
+/// # Safety
+/// `slot` is non-NULL and writable.
+unsafe fn put_state(
+    slot: *mut fmi2FMUstate,
+    model: &'static str,
+    data: Box<dyn Any + Send>,
+) -> Result<(), CallError> {
+    // SAFETY: non-NULL and writable by the caller's contract
+    let current = unsafe { *slot };
+    if current.is_null() {
+        let b = Box::new(StateBox {
+            magic: STATE_MAGIC,
+            model,
+            data,
+        });
+        let p = Box::into_raw(b) as fmi2FMUstate;
+        live::insert(Kind::State, p);
+        // SAFETY: as above
+        unsafe { *slot = p };
+    } else {
+        // SAFETY: registry-checked inside
+        let b = unsafe { state_box(current) }?;
+        b.model = model;
+        b.data = data;
+    }
+    Ok(())
+}
+
+/// # Safety
+/// `FMUstate` is NULL (refused) or points to a writable `fmi2FMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2GetFMUstate", String::new, |inst| {
+        if FMUstate.is_null() {
+            return Err(CallError::new("fmi2GetFMUstate: FMUstate is NULL"));
+        }
+        let data = inst.slave.get_state()?;
+        // SAFETY: non-NULL, the host's slot
+        unsafe { put_state(FMUstate, inst.slave.model_name(), data) }?;
+        Ok(FMI2_OK)
+    })
+}
+
+/// # Safety
+/// Any pointers (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    call(c, "fmi2SetFMUstate", String::new, |inst| {
+        // SAFETY: registry-checked inside
+        let b = unsafe { state_box(FMUstate) }?;
+        ok(inst.slave.set_state(b.data.as_ref()))
+    })
+}
+
+/// # Safety
+/// `FMUstate` is NULL (refused) or points to a writable `fmi2FMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2FreeFMUstate", String::new, |_inst| {
+        if FMUstate.is_null() {
+            return Err(CallError::new("fmi2FreeFMUstate: FMUstate is NULL"));
+        }
+        // SAFETY: non-NULL, the host's slot
+        let s = unsafe { *FMUstate };
+        if s.is_null() {
+            return Ok(FMI2_OK);
+        }
+        // SAFETY: registry-checked inside
+        let b = unsafe { state_box(s) }?;
+        b.magic = 0;
+        live::remove(Kind::State, s);
+        // SAFETY: a live Box<StateBox> (checked above), out of the registry
+        // now, so freed exactly once; the host's slot is cleared
+        unsafe {
+            drop(Box::from_raw(s as *mut StateBox));
+            *FMUstate = std::ptr::null_mut();
+        }
+        Ok(FMI2_OK)
+    })
+}
+
+/// # Safety
+/// `size` is NULL (refused) or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut size_t,
+) -> fmi2Status {
+    call(c, "fmi2SerializedFMUstateSize", String::new, |inst| {
+        if size.is_null() {
+            return Err(CallError::new("fmi2SerializedFMUstateSize: size is NULL"));
+        }
+        // SAFETY: registry-checked inside
+        let b = unsafe { state_box(FMUstate) }?;
+        let n = inst.slave.serialize_state(b.data.as_ref())?.len();
+        // SAFETY: non-NULL and writable by the caller's contract
+        unsafe { *size = n };
+        Ok(FMI2_OK)
+    })
+}
+
+/// # Safety
+/// `serializedState` points to `size` writable bytes.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: size_t,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SerializeFMUstate",
+        || format!("size = {size}"),
+        |inst| {
+            // SAFETY: registry-checked inside
+            let b = unsafe { state_box(FMUstate) }?;
+            let bytes = inst.slave.serialize_state(b.data.as_ref())?;
+            if bytes.len() > size {
+                return Err(CallError::new(format!(
+                    "fmi2SerializeFMUstate: buffer of {size} bytes, state needs {}",
+                    bytes.len()
+                )));
+            }
+            // SAFETY: at least `bytes.len()` <= `size` writable bytes
+            let out =
+                unsafe { slice_mut(serializedState as *mut u8, bytes.len(), "serializedState") }?;
+            out.copy_from_slice(&bytes);
+            Ok(FMI2_OK)
+        },
+    )
+}
+
+/// # Safety
+/// `serializedState` points to `size` bytes; `FMUstate` is NULL (refused)
+/// or points to a writable `fmi2FMUstate`. The bytes themselves are
+/// untrusted: checked (magic, version, token, checksum) and decoded with a
+/// size limit.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: size_t,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2DeSerializeFMUstate",
+        || format!("size = {size}"),
+        |inst| {
+            if FMUstate.is_null() {
+                return Err(CallError::new("fmi2DeSerializeFMUstate: FMUstate is NULL"));
+            }
+            // SAFETY: `size` readable bytes by the caller's contract
+            let bytes = unsafe { slice(serializedState as *const u8, size, "serializedState") }?;
+            let data = inst.slave.deserialize_state(bytes)?;
+            // SAFETY: non-NULL, the host's slot
+            unsafe { put_state(FMUstate, inst.slave.model_name(), data) }?;
+            Ok(FMI2_OK)
+        },
+    )
+}
+
+/// # Safety
+/// Pointers are not read: the function is not provided.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: size_t,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: size_t,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    let _ = (vUnknown_ref, vKnown_ref, dvKnown, dvUnknown);
+    call(
+        c,
+        "fmi2GetDirectionalDerivative",
+        || format!("nUnknown = {nUnknown}, nKnown = {nKnown}"),
+        |_| {
+            Err(CallError::new(
+                "fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false)",
+            ))
+        },
+    )
+}

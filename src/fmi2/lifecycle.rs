@@ -1,0 +1,236 @@
+//! Inquiry and lifecycle: fmi2GetTypesPlatform, fmi2GetVersion,
+//! fmi2Instantiate, fmi2FreeInstance, fmi2SetDebugLogging,
+//! fmi2SetupExperiment, the initialization mode, fmi2Terminate, fmi2Reset.
+
+use super::call::{call, instance, ok, opt_str, slice};
+use super::instance::{log_raw, Instance, INSTANCE_MAGIC};
+use super::live::{self, Kind};
+use super::types::*;
+use crate::registry;
+use crate::simulation::CallError;
+use libc::size_t;
+use std::ffi::CString;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const fmi2Char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// The strings are NULL or NUL-terminated, `functions` NULL or valid for the
+/// call (FMI 2.0 §2.1.5); what the instance keeps it copies.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let _ = visible;
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-NULL, points to the host's callback struct for the call
+        let callbacks = unsafe { *functions };
+        // SAFETY: the host's strings are NULL or NUL-terminated (also below)
+        let name = unsafe { opt_str(instanceName) }.unwrap_or_default();
+        let c_name = CString::new(name.clone()).unwrap_or_default();
+        let fail = |msg: String| {
+            log_raw(&callbacks, &c_name, FMI2_ERROR, "logStatusError", &msg);
+            std::ptr::null_mut()
+        };
+        if name.is_empty() {
+            return fail("fmi2Instantiate: instanceName is NULL or empty".into());
+        }
+        if fmuType != FMI2_COSIMULATION {
+            return fail(format!(
+                "fmi2Instantiate: fmuType = {fmuType}: this FMU supports co-simulation (1) only"
+            ));
+        }
+        // SAFETY: see above
+        let Some(guid) = (unsafe { opt_str(fmuGUID) }) else {
+            return fail("fmi2Instantiate: fmuGUID is NULL".into());
+        };
+        let Some(entry) = registry::by_token(&guid) else {
+            let known: Vec<String> = registry::models()
+                .iter()
+                .map(|m| format!("{} {}", m.name, (m.token)()))
+                .collect();
+            return fail(format!(
+                "fmi2Instantiate: instantiation token {guid} matches no model of this binary ({}); the modelDescription.xml and the binary are from different builds",
+                known.join(", ")
+            ));
+        };
+        // SAFETY: see above
+        let resource_location = unsafe { opt_str(fmuResourceLocation) }.unwrap_or_default();
+        if !resource_location.is_empty() && !resource_location.starts_with("file:") {
+            return fail(format!(
+                "fmi2Instantiate: fmuResourceLocation '{resource_location}' is not a file: URI"
+            ));
+        }
+        let on = loggingOn != FMI2_FALSE;
+        let categories = super::instance::categories_when(on);
+        let inst = Box::new(Instance {
+            magic: INSTANCE_MAGIC,
+            name,
+            c_name,
+            resource_location,
+            callbacks,
+            logging_on: on,
+            categories,
+            slave: (entry.make)(),
+            string_buffer: Vec::new(),
+            recorder: None,
+        });
+        inst.log(
+            FMI2_OK,
+            "logCalls",
+            &format!(
+                "fmi2Instantiate: {} '{}' (token {guid}), resources at '{}'",
+                inst.slave.model_name(),
+                inst.name,
+                inst.resource_location
+            ),
+        );
+        let c = Box::into_raw(inst) as fmi2Component;
+        live::insert(Kind::Instance, c);
+        c
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+/// # Safety
+/// Any pointer: only a live instance of this library is freed (once).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: registry-checked; the borrow ends before the Box is dropped
+        if let Some(inst) = unsafe { instance(c) } {
+            inst.close_recorder();
+            inst.magic = 0;
+            live::remove(Kind::Instance, c);
+            // SAFETY: allocated by fmi2Instantiate as a Box<Instance>, taken
+            // out of the registry above, so freed exactly once
+            drop(unsafe { Box::from_raw(c as *mut Instance) });
+        }
+    }));
+}
+
+/// # Safety
+/// `categories` points to `nCategories` NUL-terminated strings (or is NULL
+/// with 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: size_t,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetDebugLogging",
+        || format!("{loggingOn}, {nCategories}"),
+        |inst| {
+            // SAFETY: `nCategories` strings by the caller's contract
+            let cats = unsafe { slice(categories, nCategories, "categories") }?;
+            let mut names = Vec::with_capacity(cats.len());
+            for p in cats {
+                // SAFETY: each a NUL-terminated string or NULL
+                match unsafe { opt_str(*p) } {
+                    Some(s) => names.push(s),
+                    None => return Err(CallError::new("fmi2SetDebugLogging: a category is NULL")),
+                }
+            }
+            ok(inst.set_debug_logging(loggingOn != FMI2_FALSE, &names))
+        },
+    )
+}
+
+/// # Safety
+/// Any `c` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetupExperiment",
+        || format!("{toleranceDefined}, {tolerance}, {startTime}, {stopTimeDefined}, {stopTime}"),
+        |inst| {
+            let tol = (toleranceDefined != FMI2_FALSE).then_some(tolerance);
+            let stop = (stopTimeDefined != FMI2_FALSE).then_some(stopTime);
+            ok(inst.slave.setup_experiment(tol, startTime, stop))
+        },
+    )
+}
+
+/// # Safety
+/// Any `c` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2EnterInitializationMode", String::new, |inst| {
+        ok(inst.slave.enter_initialization_mode())
+    })
+}
+
+/// # Safety
+/// Any `c` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2ExitInitializationMode", String::new, |inst| {
+        inst.slave.exit_initialization_mode()?;
+        inst.open_recorder();
+        Ok(FMI2_OK)
+    })
+}
+
+/// # Safety
+/// Any `c` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Terminate", String::new, |inst| {
+        let r = inst.slave.terminate();
+        inst.close_recorder();
+        if r.is_ok() {
+            if let Some(s) = inst.slave.solver_stats() {
+                inst.log(
+                    FMI2_OK,
+                    "logSolver",
+                    &format!(
+                        "solver totals: {} accepted, {} rejected steps, {} RHS evaluations, {} Jacobians",
+                        s.accepted, s.rejected, s.rhs_evals, s.jacobian_evals
+                    ),
+                );
+            }
+        }
+        ok(r)
+    })
+}
+
+/// # Safety
+/// Any `c` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Reset", String::new, |inst| {
+        let r = inst.slave.reset();
+        if r.is_ok() {
+            inst.close_recorder();
+        }
+        ok(r)
+    })
+}

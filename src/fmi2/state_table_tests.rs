@@ -1,0 +1,321 @@
+//! The FMI 2.0 state machine, table-driven: every exported function that
+//! takes an instance × every state this FMU enters → the status the state
+//! table prescribes, through the exported C functions, for every model.
+//! Expected: a call the table does not allow returns fmi2Error, logs why
+//! and leaves the instance in its state; an allowed call returns fmi2OK
+//! (fmi2Error with a "not provided" reason for the optional functions this
+//! FMU declares it does not provide); in Fatal everything but
+//! fmi2FreeInstance is fmi2Error.
+
+use super::exports::*;
+use super::instance::tests::take_logged;
+use super::instance::Instance;
+use super::live::tests::PANIC_IN_STEP;
+use super::state_table::{self, phase_name, ALL_PHASES, TABLE};
+use super::types::*;
+use crate::registry;
+use crate::simulation::{fault::FAIL_IN_STEP, Phase};
+use crate::variables::Causality;
+use std::ffi::CString;
+
+/// Optional capabilities the modelDescription declares absent: allowed by
+/// the table, answered with fmi2Error and a reason.
+const NOT_PROVIDED: &[&str] = &[
+    "fmi2GetDirectionalDerivative",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2GetStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetStringStatus",
+];
+
+fn phase_of(c: fmi2Component) -> Phase {
+    // SAFETY: tests only read live instances they created
+    unsafe { &*(c as *const Instance) }.slave.phase()
+}
+
+/// A fresh instance of `model`, driven into `phase` through the ABI.
+fn instance_in(model: &str, phase: Phase) -> fmi2Component {
+    super::live::tests::quiet_injected_panics();
+    let c = super::local::instantiate(model, "table").expect("instantiate");
+    let h = 1e-3;
+    // SAFETY: c is live; each call's status is checked
+    unsafe {
+        if phase == Phase::Instantiated {
+            return c;
+        }
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
+        assert_eq!(fmi2EnterInitializationMode(c), FMI2_OK);
+        if phase == Phase::InitializationMode {
+            return c;
+        }
+        assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);
+        assert_eq!(fmi2DoStep(c, 0.0, h, FMI2_TRUE), FMI2_OK);
+        match phase {
+            Phase::StepComplete => {}
+            Phase::Terminated => assert_eq!(fmi2Terminate(c), FMI2_OK),
+            Phase::Error => {
+                FAIL_IN_STEP.set(true);
+                assert_eq!(fmi2DoStep(c, h, h, FMI2_TRUE), FMI2_ERROR);
+            }
+            Phase::Fatal => {
+                PANIC_IN_STEP.set(true);
+                assert_eq!(fmi2DoStep(c, h, h, FMI2_TRUE), FMI2_FATAL);
+            }
+            other => panic!("this FMU never enters {other:?}"),
+        }
+    }
+    assert_eq!(phase_of(c), phase);
+    take_logged();
+    c
+}
+
+/// Call `fname` on `c` with arguments valid for its signature: an input of
+/// the model for the Real get/set, empty lists elsewhere, a state taken
+/// from a second instance for the FMU-state functions.
+fn invoke(fname: &str, c: fmi2Component, model: &str, spare_state: fmi2FMUstate) -> fmi2Status {
+    let entry = registry::models()
+        .into_iter()
+        .find(|m| m.name == model)
+        .expect("model");
+    let input = entry
+        .variables
+        .iter()
+        .find(|v| v.causality == Causality::Input)
+        .expect("every model has an input");
+    let vr = [input.vr];
+    let mut real = [match input.start {
+        crate::variables::Start::Real(x) => x,
+        _ => 0.0,
+    }];
+    let none: [fmi2ValueReference; 0] = [];
+    let mut int = [0; 1];
+    let mut boolean = [0; 1];
+    let mut string = [std::ptr::null(); 1];
+    let cat = CString::new("logEvents").expect("no NUL");
+    let cats = [cat.as_ptr()];
+    let order = [1];
+    let mut real_status = 0.0;
+    let mut bool_status = FMI2_FALSE;
+    let mut status = FMI2_OK;
+    let mut size: usize = 0;
+    let mut bytes = vec![0u8; 1 << 16];
+    // SAFETY: every pointer below points to live storage of the length passed
+    unsafe {
+        match fname {
+            "fmi2FreeInstance" => {
+                fmi2FreeInstance(c);
+                FMI2_OK
+            }
+            "fmi2SetDebugLogging" => fmi2SetDebugLogging(c, FMI2_TRUE, 1, cats.as_ptr()),
+            "fmi2SetupExperiment" => fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            "fmi2EnterInitializationMode" => fmi2EnterInitializationMode(c),
+            "fmi2ExitInitializationMode" => fmi2ExitInitializationMode(c),
+            "fmi2Terminate" => fmi2Terminate(c),
+            "fmi2Reset" => fmi2Reset(c),
+            "fmi2GetReal" => fmi2GetReal(c, vr.as_ptr(), 1, real.as_mut_ptr()),
+            "fmi2GetInteger" => fmi2GetInteger(c, none.as_ptr(), 0, int.as_mut_ptr()),
+            "fmi2GetBoolean" => fmi2GetBoolean(c, none.as_ptr(), 0, boolean.as_mut_ptr()),
+            "fmi2GetString" => fmi2GetString(c, none.as_ptr(), 0, string.as_mut_ptr()),
+            "fmi2SetReal" => fmi2SetReal(c, vr.as_ptr(), 1, real.as_ptr()),
+            "fmi2SetInteger" => fmi2SetInteger(c, none.as_ptr(), 0, int.as_ptr()),
+            "fmi2SetBoolean" => fmi2SetBoolean(c, none.as_ptr(), 0, boolean.as_ptr()),
+            "fmi2SetString" => fmi2SetString(c, none.as_ptr(), 0, string.as_ptr()),
+            "fmi2GetFMUstate" => {
+                let mut s: fmi2FMUstate = std::ptr::null_mut();
+                let r = fmi2GetFMUstate(c, &mut s);
+                if !s.is_null() {
+                    assert_eq!(fmi2FreeFMUstate(c, &mut s), FMI2_OK);
+                }
+                r
+            }
+            "fmi2SetFMUstate" => fmi2SetFMUstate(c, spare_state),
+            "fmi2FreeFMUstate" => {
+                // a state of the same instance's model, freed by this call
+                let helper = instance_in(model, Phase::Instantiated);
+                let mut s: fmi2FMUstate = std::ptr::null_mut();
+                assert_eq!(fmi2GetFMUstate(helper, &mut s), FMI2_OK);
+                let r = fmi2FreeFMUstate(c, &mut s);
+                if !s.is_null() {
+                    assert_eq!(fmi2FreeFMUstate(helper, &mut s), FMI2_OK);
+                }
+                fmi2FreeInstance(helper);
+                r
+            }
+            "fmi2SerializedFMUstateSize" => fmi2SerializedFMUstateSize(c, spare_state, &mut size),
+            "fmi2SerializeFMUstate" => fmi2SerializeFMUstate(
+                c,
+                spare_state,
+                bytes.as_mut_ptr() as *mut fmi2Byte,
+                bytes.len(),
+            ),
+            "fmi2DeSerializeFMUstate" => {
+                // bytes of a valid state, serialised by a second instance
+                let helper = instance_in(model, Phase::Instantiated);
+                assert_eq!(
+                    fmi2SerializedFMUstateSize(helper, spare_state, &mut size),
+                    FMI2_OK
+                );
+                assert_eq!(
+                    fmi2SerializeFMUstate(
+                        helper,
+                        spare_state,
+                        bytes.as_mut_ptr() as *mut fmi2Byte,
+                        size
+                    ),
+                    FMI2_OK
+                );
+                let mut s: fmi2FMUstate = std::ptr::null_mut();
+                let r = fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, size, &mut s);
+                if !s.is_null() {
+                    assert_eq!(fmi2FreeFMUstate(helper, &mut s), FMI2_OK);
+                }
+                fmi2FreeInstance(helper);
+                r
+            }
+            "fmi2GetDirectionalDerivative" => fmi2GetDirectionalDerivative(
+                c,
+                vr.as_ptr(),
+                1,
+                vr.as_ptr(),
+                1,
+                real.as_ptr(),
+                real.as_mut_ptr(),
+            ),
+            "fmi2SetRealInputDerivatives" => {
+                // order 1 of an input the model interpolates; an input it
+                // holds is refused for another reason (tested elsewhere)
+                match entry.interpolated_inputs.first() {
+                    Some(v) => fmi2SetRealInputDerivatives(c, v, 1, order.as_ptr(), [0.0].as_ptr()),
+                    None => fmi2SetRealInputDerivatives(
+                        c,
+                        none.as_ptr(),
+                        0,
+                        order.as_ptr(),
+                        real.as_ptr(),
+                    ),
+                }
+            }
+            "fmi2GetRealOutputDerivatives" => {
+                fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), real.as_mut_ptr())
+            }
+            "fmi2DoStep" => {
+                let t = (*(c as *const Instance)).slave.time();
+                fmi2DoStep(c, t, 1e-3, FMI2_TRUE)
+            }
+            "fmi2CancelStep" => fmi2CancelStep(c),
+            "fmi2GetStatus" => fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut status),
+            "fmi2GetRealStatus" => {
+                fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut real_status)
+            }
+            "fmi2GetIntegerStatus" => fmi2GetIntegerStatus(c, FMI2_DO_STEP_STATUS, &mut int[0]),
+            "fmi2GetBooleanStatus" => fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut bool_status),
+            "fmi2GetStringStatus" => fmi2GetStringStatus(c, FMI2_PENDING_STATUS, &mut string[0]),
+            other => panic!("no caller for {other}: add it here"),
+        }
+    }
+}
+
+#[test]
+fn every_function_in_every_state_gets_the_status_the_spec_table_prescribes() {
+    let reached = [
+        Phase::Instantiated,
+        Phase::InitializationMode,
+        Phase::StepComplete,
+        Phase::Terminated,
+        Phase::Error,
+        Phase::Fatal,
+    ];
+    let mut checked = 0;
+    for entry in registry::models() {
+        let model = entry.name;
+        // a state to set/serialise: taken at the communication point after a step
+        let donor = instance_in(model, Phase::StepComplete);
+        let mut spare: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: donor is live
+        assert_eq!(unsafe { fmi2GetFMUstate(donor, &mut spare) }, FMI2_OK);
+        for (fname, _) in TABLE {
+            for &phase in &reached {
+                let c = instance_in(model, phase);
+                let got = invoke(fname, c, model, spare);
+                let logged = take_logged();
+                let allowed = state_table::allowed(fname, phase);
+                let case = format!("{model}: {fname} in {}", phase_name(phase));
+                if *fname == "fmi2FreeInstance" {
+                    // void: the handle is gone afterwards in every state
+                    assert!(
+                        !super::live::contains(super::live::Kind::Instance, c),
+                        "{case}"
+                    );
+                    checked += 1;
+                    continue;
+                }
+                let expected = if !allowed || NOT_PROVIDED.contains(fname) {
+                    FMI2_ERROR
+                } else {
+                    FMI2_OK
+                };
+                assert_eq!(got, expected, "{case}: logged {logged:?}");
+                if expected == FMI2_ERROR {
+                    assert!(
+                        logged
+                            .iter()
+                            .any(|(s, m)| *s == FMI2_ERROR && m.contains(fname)),
+                        "{case}: refused without a logged reason naming the call: {logged:?}"
+                    );
+                }
+                if !allowed {
+                    assert_eq!(
+                        phase_of(c),
+                        phase,
+                        "{case}: a refused call changed the state"
+                    );
+                    if phase != Phase::Fatal {
+                        let m = &logged[0].1;
+                        assert!(m.contains("not allowed in state"), "{case}: {m}");
+                    }
+                }
+                // SAFETY: c is live (the FreeInstance row continued above)
+                unsafe { fmi2FreeInstance(c) };
+                checked += 1;
+            }
+        }
+        // SAFETY: donor and its state are live
+        unsafe {
+            assert_eq!(fmi2FreeFMUstate(donor, &mut spare), FMI2_OK);
+            fmi2FreeInstance(donor);
+        }
+    }
+    assert_eq!(
+        checked,
+        registry::models().len() * TABLE.len() * reached.len()
+    );
+    // every state of the table is either reached above or documented as never entered
+    for p in ALL_PHASES {
+        assert!(reached.contains(&p) || p == Phase::StepFailed, "{p:?}");
+    }
+}
+
+#[test]
+fn the_table_says_what_the_spec_says_for_the_calls_hosts_get_wrong() {
+    use state_table::allowed;
+    // FMI 2.0 §4.2.4: the rows most often misread by FMUs
+    assert!(allowed("fmi2DoStep", Phase::StepComplete));
+    assert!(!allowed("fmi2DoStep", Phase::InitializationMode));
+    assert!(!allowed("fmi2SetReal", Phase::Terminated));
+    assert!(!allowed("fmi2SetReal", Phase::Error));
+    assert!(
+        allowed("fmi2GetReal", Phase::Error),
+        "values may be read for debugging"
+    );
+    assert!(!allowed("fmi2GetReal", Phase::Instantiated));
+    assert!(
+        allowed("fmi2SetFMUstate", Phase::Error),
+        "an error is recovered by restoring a state"
+    );
+    assert!(allowed("fmi2Reset", Phase::Error));
+    assert!(!allowed("fmi2Terminate", Phase::Error));
+    assert!(!allowed("fmi2SetupExperiment", Phase::InitializationMode));
+    for (fname, _) in TABLE {
+        assert!(!allowed(fname, Phase::Fatal), "{fname} in Fatal");
+    }
+}
