@@ -98,3 +98,22 @@ package check
 
 # ------------------------------------------------------------ Python tests
 .venv/bin/python -m pytest tests/python -q
+
+# ------------------------------------------------------------ fuzzing (when available)
+# Each fuzz target for 60 s from the committed corpus (docs/reliability.md).
+# Needs a nightly toolchain and cargo-fuzz: optional on a user's machine,
+# present on the development and CI machines.
+if cargo +nightly --version >/dev/null 2>&1 && cargo +nightly fuzz --version >/dev/null 2>&1; then
+    (
+        cd fuzz
+        cargo +nightly fuzz build -O
+        for t in fmi2_calls deserialize_state; do
+            work=$(mktemp -d)  # new inputs go here: the committed corpus stays as it is
+            cargo +nightly fuzz run -O "$t" "$work" "corpus/$t" -- \
+                -max_total_time=60 -rss_limit_mb=4096 -print_final_stats=1 2>&1 | tail -n 12
+            rm -rf "$work"
+        done
+    )
+else
+    echo "test.sh: fuzzing skipped (needs: rustup toolchain install nightly; cargo install cargo-fuzz)"
+fi

@@ -1,3 +1,4 @@
+#![allow(dead_code)]
 //! What both targets share: reading arguments out of the fuzzer's bytes and
 //! instantiating a model through the exported fmi2Instantiate.
 

@@ -319,3 +319,65 @@ fn the_table_says_what_the_spec_says_for_the_calls_hosts_get_wrong() {
         assert!(!allowed(fname, Phase::Fatal), "{fname} in Fatal");
     }
 }
+
+#[test]
+fn a_failed_step_leaves_an_error_state_that_a_state_restore_or_a_reset_recovers() {
+    for entry in registry::models() {
+        let model = entry.name;
+        let c = instance_in(model, Phase::StepComplete);
+        let out = [0u32, 1, 2];
+        let h = 1e-3;
+        // SAFETY: c is live until the end of the block
+        unsafe {
+            let mut good: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut good), FMI2_OK);
+            // the reference: the next step from the good state
+            assert_eq!(fmi2DoStep(c, h, h, FMI2_TRUE), FMI2_OK);
+            let mut reference = [0.0; 3];
+            assert_eq!(
+                fmi2GetReal(c, out.as_ptr(), 3, reference.as_mut_ptr()),
+                FMI2_OK
+            );
+            // the same step failing inside the solver
+            assert_eq!(fmi2SetFMUstate(c, good), FMI2_OK);
+            FAIL_IN_STEP.set(true);
+            assert_eq!(fmi2DoStep(c, h, h, FMI2_TRUE), FMI2_ERROR);
+            let logged = take_logged();
+            assert!(
+                logged
+                    .iter()
+                    .any(|(s, m)| *s == FMI2_ERROR && m.contains("fmi2DoStep at t")),
+                "{logged:?}"
+            );
+            assert_eq!(phase_of(c), Phase::Error, "{model}");
+            // no more steps, no sets, no terminate; values readable for diagnosis
+            assert_eq!(fmi2DoStep(c, h, h, FMI2_TRUE), FMI2_ERROR);
+            let x = 0.0;
+            assert_eq!(fmi2SetReal(c, out.as_ptr(), 1, &x), FMI2_ERROR);
+            assert_eq!(fmi2Terminate(c), FMI2_ERROR);
+            let mut diag = [0.0; 3];
+            assert_eq!(fmi2GetReal(c, out.as_ptr(), 3, diag.as_mut_ptr()), FMI2_OK);
+            // restoring the good state: the step now gives the reference, bit for bit
+            assert_eq!(fmi2SetFMUstate(c, good), FMI2_OK);
+            assert_eq!(fmi2DoStep(c, h, h, FMI2_TRUE), FMI2_OK);
+            let mut again = [0.0; 3];
+            assert_eq!(fmi2GetReal(c, out.as_ptr(), 3, again.as_mut_ptr()), FMI2_OK);
+            assert_eq!(
+                again.map(f64::to_bits),
+                reference.map(f64::to_bits),
+                "{model}"
+            );
+            // and a reset from Error starts over like a fresh instance
+            FAIL_IN_STEP.set(true);
+            assert_eq!(fmi2DoStep(c, 2.0 * h, h, FMI2_TRUE), FMI2_ERROR);
+            assert_eq!(fmi2Reset(c), FMI2_OK);
+            assert_eq!(phase_of(c), Phase::Instantiated);
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
+            assert_eq!(fmi2EnterInitializationMode(c), FMI2_OK);
+            assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);
+            assert_eq!(fmi2DoStep(c, 0.0, h, FMI2_TRUE), FMI2_OK);
+            assert_eq!(fmi2FreeFMUstate(c, &mut good), FMI2_OK);
+            fmi2FreeInstance(c);
+        }
+    }
+}
