@@ -37,6 +37,7 @@ fn main() {
         "fmi2CallbackFreeMemory",
         "fmi2StepFinished",
         "fmi2CallbackFunctions",
+        "fmi2EventInfo",
     ]
     .iter()
     .map(|s| s.to_string())

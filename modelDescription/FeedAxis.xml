@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FeedAxis" guid="{697402b5-ec3c-479a-3056-73cc5c9639c0}" description="Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FeedAxis" guid="{8a5df158-0cec-d73d-dcf4-213f7569f018}" description="Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="FeedAxis" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="FeedAxis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -297,22 +298,60 @@
     <ScalarVariable name="F_stop" valueReference="53" description="End-stop contact force on the piston (positive pushes towards +x; 0 off the stops)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="state.x" valueReference="54" description="Table position x from the A-end" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="0.001"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="state.v" valueReference="55" description="Table velocity dx/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="state.p_A" valueReference="56" description="Chamber A pressure" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="100000"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="state.p_B" valueReference="57" description="Chamber B pressure" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="100000"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="der(state.x)" valueReference="58" description="Time derivative of state.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="55"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="der(state.v)" valueReference="59" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="56"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="der(state.p_A)" valueReference="60" description="Time derivative of state.p_A" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="57"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="der(state.p_B)" valueReference="61" description="Time derivative of state.p_B" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="58"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="43" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="44" dependencies="" dependenciesKind=""/>
-      <Unknown index="45" dependencies="" dependenciesKind=""/>
-      <Unknown index="46" dependencies="" dependenciesKind=""/>
-      <Unknown index="47" dependencies="" dependenciesKind=""/>
-      <Unknown index="48" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="49" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="50" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="51" dependencies="4" dependenciesKind="dependent"/>
-      <Unknown index="52" dependencies="4" dependenciesKind="dependent"/>
-      <Unknown index="53" dependencies="" dependenciesKind=""/>
-      <Unknown index="54" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="1 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="55 56 57 58" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="55 56 57 58" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="55 56 57 58" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="55 56 57 58" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="4 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="4 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="55 56 57 58" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="55 56 57 58" dependenciesKind="dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="41"/>
       <Unknown index="42"/>
@@ -328,6 +367,14 @@
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydrostaticGuide" guid="{08e0b00b-a035-e70b-18f9-e709ba161eec}" description="Servo-controlled externally pressurised guide surface (Takeshita, Katsuki &amp; Komori 1964): nozzle-flapper detector, oil-film control valve and pocketed hydrostatic pad under a machine-tool table" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HydrostaticGuide" guid="{899447c8-5330-71ee-09c6-53502419b880}" description="Servo-controlled externally pressurised guide surface (Takeshita, Katsuki &amp; Komori 1964): nozzle-flapper detector, oil-film control valve and pocketed hydrostatic pad under a machine-tool table" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="HydrostaticGuide" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="HydrostaticGuide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -358,24 +359,89 @@
     <ScalarVariable name="straightness_error" valueReference="69" description="Table height minus the standard straight surface (h - z_ref)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="state.h" valueReference="70" description="Table height h from the operating point" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="1e-5"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="state.v_table" valueReference="71" description="Table velocity dh/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="state.y" valueReference="72" description="Detector spool displacement y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="0.0001"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="state.v_spool" valueReference="73" description="Spool velocity dy/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="state.P_2" valueReference="74" description="Detector chamber pressure P2 (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="100000"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="state.P_2b" valueReference="75" description="Detector chamber pressure P2&apos; (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="100000"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="state.P_3" valueReference="76" description="Pocket pressure P3 (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="100000"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="der(state.h)" valueReference="77" description="Time derivative of state.h" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="71"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="der(state.v_table)" valueReference="78" description="Time derivative of state.v_table" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="72"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="der(state.y)" valueReference="79" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="73"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="der(state.v_spool)" valueReference="80" description="Time derivative of state.v_spool" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="74"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="der(state.P_2)" valueReference="81" description="Time derivative of state.P_2" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="75"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="der(state.P_2b)" valueReference="82" description="Time derivative of state.P_2b" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="76"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="der(state.P_3)" valueReference="83" description="Time derivative of state.P_3" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="77"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="57" dependencies="" dependenciesKind=""/>
-      <Unknown index="58" dependencies="" dependenciesKind=""/>
-      <Unknown index="59" dependencies="2 6" dependenciesKind="dependent dependent"/>
-      <Unknown index="60" dependencies="2 6" dependenciesKind="dependent dependent"/>
-      <Unknown index="61" dependencies="1 4" dependenciesKind="dependent dependent"/>
-      <Unknown index="62" dependencies="" dependenciesKind=""/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="57" dependencies="71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="2 6 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="2 6 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 4 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="1 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="47"/>
       <Unknown index="48"/>
@@ -401,6 +467,20 @@
       <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

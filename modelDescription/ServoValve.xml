@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{1f294786-5e1f-e6e6-f535-f5ff79cd9ff8}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{6ddc2f0e-d825-7d2e-36fa-0807d7d86278}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="ServoValve" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ServoValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -72,6 +73,9 @@
     <Unit name="rad">
       <BaseUnit rad="1"/>
       <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
     </Unit>
     <Unit name="Wb">
       <BaseUnit kg="1" m="2" s="-2" A="-1"/>
@@ -348,24 +352,89 @@
     <ScalarVariable name="F_friction" valueReference="63" description="Coulomb friction force on the spool" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="state.theta" valueReference="64" description="Armature/flapper rotation angle θ (x_flapper = l_f θ)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad" nominal="0.001"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="state.omega" valueReference="65" description="Armature angular velocity dθ/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="1"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="state.y" valueReference="66" description="Spool displacement y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="0.0001"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="state.v" valueReference="67" description="Spool velocity dy/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.01"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="state.i_m" valueReference="68" description="Magnetising current after the iron&apos;s hysteresis" causality="local" variability="continuous" initial="calculated">
+      <Real unit="A" nominal="0.01"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="state.p_0" valueReference="69" description="Left nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="state.p_0r" valueReference="70" description="Right nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="der(state.theta)" valueReference="71" description="Time derivative of state.theta" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="65"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="der(state.omega)" valueReference="72" description="Time derivative of state.omega" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="66"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="der(state.y)" valueReference="73" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="67"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="der(state.v)" valueReference="74" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="68"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="der(state.i_m)" valueReference="75" description="Time derivative of state.i_m" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="69"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="der(state.p_0)" valueReference="76" description="Time derivative of state.p_0" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="70"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="der(state.p_0r)" valueReference="77" description="Time derivative of state.p_0r" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="71"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="51" dependencies="" dependenciesKind=""/>
-      <Unknown index="52" dependencies="" dependenciesKind=""/>
-      <Unknown index="53" dependencies="" dependenciesKind=""/>
-      <Unknown index="54" dependencies="2 3" dependenciesKind="dependent dependent"/>
-      <Unknown index="55" dependencies="2 3" dependenciesKind="dependent dependent"/>
-      <Unknown index="56" dependencies="2 3 4" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="57" dependencies="2 3 5" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="58" dependencies="2 3" dependenciesKind="dependent dependent"/>
-      <Unknown index="59" dependencies="2 3 4 5" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="" dependenciesKind=""/>
-      <Unknown index="61" dependencies="" dependenciesKind=""/>
-      <Unknown index="62" dependencies="" dependenciesKind=""/>
-      <Unknown index="63" dependencies="" dependenciesKind=""/>
-      <Unknown index="64" dependencies="2 3" dependenciesKind="dependent dependent"/>
+      <Unknown index="51" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="2 3 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="2 3 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="2 3 4 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="2 3 5 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="2 3 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="2 3 4 5 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="2 3 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="46"/>
       <Unknown index="47"/>
@@ -386,6 +455,20 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

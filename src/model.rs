@@ -39,6 +39,31 @@ impl Event {
     }
 }
 
+/// One continuous state as Model Exchange exposes it: `name` and
+/// `der(name)` become variables after the variable table (value references
+/// `VARIABLES.len() + k` and `VARIABLES.len() + STATES.len() + k`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StateVar {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// SI unit of the state ("" = none declared).
+    pub unit: &'static str,
+    /// Typical magnitude: the solver's absolute-tolerance scale, and the
+    /// nominal value of fmi2GetNominalsOfContinuousStates.
+    pub nominal: f64,
+}
+
+/// The nominals of a state table, as the solver's scale array.
+pub const fn nominals<const N: usize>(states: &[StateVar; N]) -> [f64; N] {
+    let mut out = [0.0; N];
+    let mut k = 0;
+    while k < N {
+        out[k] = states[k].nominal;
+        k += 1;
+    }
+    out
+}
+
 /// A simulation model: a variable table, parameters read from the store at
 /// initialisation, a state integrated by `do_step`, outputs written back.
 pub trait Model: Sized + Clone + Serialize + DeserializeOwned + Send + 'static {
@@ -88,4 +113,30 @@ pub trait Model: Sized + Clone + Serialize + DeserializeOwned + Send + 'static {
 
     /// Integrator statistics so far.
     fn solver_stats(&self) -> SolverStats;
+
+    /// The continuous states, in the order the co-simulation solver
+    /// integrates them (Model Exchange integrates the same vector).
+    const STATES: &'static [StateVar];
+
+    /// The current continuous state.
+    fn continuous_states(&self) -> Vec<f64>;
+
+    /// Replace the continuous state (fmi2SetContinuousStates; `x` has
+    /// `STATES.len()` entries).
+    fn set_continuous_states(&mut self, x: &[f64]);
+
+    /// The state derivatives at `t` for the current state and the inputs in
+    /// `store`, held as set (the host's solver does the interpolating): the
+    /// same right-hand side the co-simulation solver integrates.
+    fn derivatives(&self, store: &Store, t: f64) -> Vec<f64>;
+
+    /// The next time event strictly after `t` (a switch of a built-in time
+    /// function), if any.
+    fn next_time_event(&self, _store: &Store, _t: f64) -> Option<f64> {
+        None
+    }
+
+    /// After an accepted step of the host's integrator (Model Exchange) at
+    /// `t`: the physical events since the last one, as `do_step` reports them.
+    fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>);
 }

@@ -86,6 +86,12 @@ pub fn model_description<M: Model>() -> String {
         desc = xml_escape(M::DESCRIPTION),
         ver = env!("CARGO_PKG_VERSION"),
     );
+    // the schema's order: ModelExchange before CoSimulation
+    let _ = writeln!(
+        x,
+        r#"  <ModelExchange modelIdentifier="{}" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        M::NAME
+    );
     let _ = writeln!(
         x,
         r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="{}" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
@@ -95,7 +101,9 @@ pub fn model_description<M: Model>() -> String {
     // units actually used, in the order of the unit list
     let used: Vec<_> = UNITS
         .iter()
-        .filter(|u| table.iter().any(|v| v.unit == u.name))
+        .filter(|u| {
+            table.iter().any(|v| v.unit == u.name) || M::STATES.iter().any(|s| s.unit == u.name)
+        })
         .collect();
     if !used.is_empty() {
         let _ = writeln!(x, "  <UnitDefinitions>");
@@ -191,6 +199,38 @@ pub fn model_description<M: Model>() -> String {
         }
         let _ = writeln!(x, "    </ScalarVariable>");
     }
+    // Model Exchange: the continuous states and their derivatives, after the table
+    let n = table.len();
+    let k = M::STATES.len();
+    for (j, st) in M::STATES.iter().enumerate() {
+        let unit = if st.unit.is_empty() {
+            String::new()
+        } else {
+            format!(r#" unit="{}""#, xml_escape(st.unit))
+        };
+        let _ = writeln!(x, "    <!-- index {} -->", n + j + 1);
+        let _ = writeln!(
+            x,
+            r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="local" variability="continuous" initial="calculated">"#,
+            xml_escape(st.name),
+            n + j,
+            xml_escape(st.description)
+        );
+        let _ = writeln!(x, "      <Real{unit} nominal=\"{}\"/>", num(st.nominal));
+        let _ = writeln!(x, "    </ScalarVariable>");
+    }
+    for (j, st) in M::STATES.iter().enumerate() {
+        let _ = writeln!(x, "    <!-- index {} -->", n + k + j + 1);
+        let _ = writeln!(
+            x,
+            r#"    <ScalarVariable name="der({})" valueReference="{}" description="Time derivative of {}" causality="local" variability="continuous" initial="calculated">"#,
+            xml_escape(st.name),
+            n + k + j,
+            xml_escape(st.name)
+        );
+        let _ = writeln!(x, r#"      <Real derivative="{}"/>"#, n + j + 1);
+        let _ = writeln!(x, "    </ScalarVariable>");
+    }
     let _ = writeln!(x, "  </ModelVariables>");
     let _ = writeln!(x, "  <ModelStructure>");
     let outputs: Vec<(usize, &Var)> = table
@@ -200,11 +240,14 @@ pub fn model_description<M: Model>() -> String {
         .collect();
     let _ = writeln!(x, "    <Outputs>");
     for (i, v) in &outputs {
+        // direct feedthrough from the table, plus every continuous state
+        // (Model Exchange: outputs are functions of the states)
         let deps: Vec<String> = v
             .depends_on
             .iter()
             .filter_map(|n| index_of(table, n))
-            .map(|k| k.to_string())
+            .chain((0..k).map(|j| n + j + 1))
+            .map(|i| i.to_string())
             .collect();
         let kinds = vec!["dependent"; deps.len()].join(" ");
         let _ = writeln!(
@@ -216,6 +259,12 @@ pub fn model_description<M: Model>() -> String {
         );
     }
     let _ = writeln!(x, "    </Outputs>");
+    // the derivatives depend on states and inputs: no dependencies listed = all of them
+    let _ = writeln!(x, "    <Derivatives>");
+    for j in 0..k {
+        let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, n + k + j + 1);
+    }
+    let _ = writeln!(x, "    </Derivatives>");
     let _ = writeln!(x, "    <InitialUnknowns>");
     let initial: Vec<usize> = table
         .iter()
@@ -228,7 +277,8 @@ pub fn model_description<M: Model>() -> String {
         })
         .map(|(i, _)| i)
         .collect();
-    for i in &initial {
+    // ... and the continuous states and their derivatives (calculated at initialisation)
+    for i in initial.iter().copied().chain(n..n + 2 * k) {
         let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
     }
     let _ = writeln!(x, "    </InitialUnknowns>");

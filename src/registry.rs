@@ -7,7 +7,7 @@ use crate::model_description::model_description;
 use crate::models::feed_axis::FeedAxis;
 use crate::models::hydrostatic_guide::HydrostaticGuide;
 use crate::models::servo_valve::ServoValve;
-use crate::simulation::{CallError, CallResult, Phase, Simulation};
+use crate::simulation::{CallError, CallResult, EventInfo, Kind, Phase, Simulation};
 use crate::solver::SolverStats;
 use crate::variables::Var;
 use std::any::Any;
@@ -49,6 +49,18 @@ pub trait Slave: Send {
     fn serialize_state(&self, state: &(dyn Any + Send)) -> CallResult<Vec<u8>>;
     fn deserialize_state(&self, bytes: &[u8]) -> CallResult<Box<dyn Any + Send>>;
     fn solver_stats(&self) -> Option<SolverStats>;
+    fn kind(&self) -> Kind;
+    fn n_states(&self) -> usize;
+    fn set_time(&mut self, t: f64) -> CallResult<()>;
+    fn set_continuous_states(&mut self, x: &[f64]) -> CallResult<()>;
+    fn get_continuous_states(&self, n: usize) -> CallResult<Vec<f64>>;
+    fn get_derivatives(&self, n: usize) -> CallResult<Vec<f64>>;
+    fn get_event_indicators(&self, n: usize) -> CallResult<Vec<f64>>;
+    fn get_nominals(&self, n: usize) -> CallResult<Vec<f64>>;
+    fn enter_event_mode(&mut self) -> CallResult<()>;
+    fn new_discrete_states(&mut self) -> CallResult<EventInfo>;
+    fn enter_continuous_time_mode(&mut self) -> CallResult<()>;
+    fn completed_integrator_step(&mut self) -> CallResult<Vec<Event>>;
 }
 
 fn foreign() -> CallError {
@@ -67,6 +79,42 @@ impl<M: Model> Slave for Simulation<M> {
     }
     fn mark_fatal(&mut self) {
         Simulation::mark_fatal(self)
+    }
+    fn kind(&self) -> Kind {
+        Simulation::kind(self)
+    }
+    fn n_states(&self) -> usize {
+        M::STATES.len()
+    }
+    fn set_time(&mut self, t: f64) -> CallResult<()> {
+        Simulation::set_time(self, t)
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> CallResult<()> {
+        Simulation::set_continuous_states(self, x)
+    }
+    fn get_continuous_states(&self, n: usize) -> CallResult<Vec<f64>> {
+        Simulation::get_continuous_states(self, n)
+    }
+    fn get_derivatives(&self, n: usize) -> CallResult<Vec<f64>> {
+        Simulation::get_derivatives(self, n)
+    }
+    fn get_event_indicators(&self, n: usize) -> CallResult<Vec<f64>> {
+        Simulation::get_event_indicators(self, n)
+    }
+    fn get_nominals(&self, n: usize) -> CallResult<Vec<f64>> {
+        Simulation::get_nominals(self, n)
+    }
+    fn enter_event_mode(&mut self) -> CallResult<()> {
+        Simulation::enter_event_mode(self)
+    }
+    fn new_discrete_states(&mut self) -> CallResult<EventInfo> {
+        Simulation::new_discrete_states(self)
+    }
+    fn enter_continuous_time_mode(&mut self) -> CallResult<()> {
+        Simulation::enter_continuous_time_mode(self)
+    }
+    fn completed_integrator_step(&mut self) -> CallResult<Vec<Event>> {
+        Simulation::completed_integrator_step(self)
     }
     fn time(&self) -> f64 {
         Simulation::time(self)
@@ -143,7 +191,7 @@ impl<M: Model> Slave for Simulation<M> {
 pub struct ModelEntry {
     pub name: &'static str,
     pub token: fn() -> String,
-    pub make: fn() -> Box<dyn Slave>,
+    pub make: fn(Kind) -> Box<dyn Slave>,
     pub model_description: fn() -> String,
     pub doc_html: &'static str,
     pub doc_generated: fn() -> String,
@@ -151,19 +199,22 @@ pub struct ModelEntry {
     pub variables: &'static [Var],
     /// Inputs whose host derivatives the model uses (canInterpolateInputs).
     pub interpolated_inputs: &'static [u32],
+    /// The continuous states (Model Exchange).
+    pub states: &'static [crate::model::StateVar],
 }
 
 fn entry<M: Model>() -> ModelEntry {
     ModelEntry {
         name: M::NAME,
         token: Simulation::<M>::token,
-        make: || Box::new(Simulation::<M>::new()),
+        make: |kind| Box::new(Simulation::<M>::new_kind(kind)),
         model_description: model_description::<M>,
         doc_html: M::DOC_HTML,
         doc_generated: M::doc_generated,
         description: M::DESCRIPTION,
         variables: M::VARIABLES,
         interpolated_inputs: M::INTERPOLATED_INPUTS,
+        states: M::STATES,
     }
 }
 

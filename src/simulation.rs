@@ -8,10 +8,24 @@
 use crate::model::{Event, Model};
 use crate::variables::fnv1a;
 use crate::variables::{interface_token, Causality, Store, Value, VarType, Variability};
+
+const ME_READ: [Phase; 5] = [
+    Phase::InitializationMode,
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
+    Phase::Terminated,
+    Phase::Error,
+];
 use bincode::Options;
 use serde::{Deserialize, Serialize};
 
 const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// What check_type answers for a continuous state or derivative variable.
+static STATE_VAR: crate::variables::Var = crate::variables::Var {
+    name: "continuous state",
+    ..crate::variables::Var::DEFAULT
+};
 
 /// The one bincode configuration used for FMU states (fixed-width integers).
 fn bincode_options() -> impl Options {
@@ -20,7 +34,8 @@ fn bincode_options() -> impl Options {
         .with_little_endian()
 }
 
-/// FMI 2.0 co-simulation states (spec 4.2.4).
+/// FMI 2.0 states: co-simulation (spec §4.2.4) and Model Exchange
+/// (§3.2.3, `EventMode`, `ContinuousTimeMode`); the others are shared.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     Instantiated,
@@ -30,6 +45,21 @@ pub enum Phase {
     Terminated,
     Error,
     Fatal,
+    EventMode,
+    ContinuousTimeMode,
+}
+
+/// The interface an instance was instantiated for (fmi2Instantiate's fmuType).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Kind {
+    CoSimulation,
+    ModelExchange,
+}
+
+/// fmi2NewDiscreteStates' answer.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    pub next_event_time: Option<f64>,
 }
 
 /// Why a call was refused; `fatal` asks the host to stop using the instance.
@@ -55,6 +85,7 @@ pub type CallResult<T> = Result<T, CallError>;
 #[serde(bound = "M: Model")]
 pub struct Simulation<M: Model> {
     phase: Phase,
+    kind: Kind,
     store: Store,
     model: Option<M>,
     time: f64,
@@ -66,7 +97,7 @@ pub struct Simulation<M: Model> {
 
 /// Magic and version of serialised FMU states.
 const STATE_MAGIC: &[u8; 4] = b"HSv1";
-const STATE_VERSION: u16 = 1;
+const STATE_VERSION: u16 = 2;
 
 impl<M: Model> Default for Simulation<M> {
     fn default() -> Self {
@@ -77,8 +108,14 @@ impl<M: Model> Default for Simulation<M> {
 impl<M: Model> Simulation<M> {
     /// A freshly instantiated model (state `Instantiated`, start values).
     pub fn new() -> Self {
+        Self::new_kind(Kind::CoSimulation)
+    }
+
+    /// A freshly instantiated model for interface `kind`.
+    pub fn new_kind(kind: Kind) -> Self {
         Simulation {
             phase: Phase::Instantiated,
+            kind,
             store: Store::new(M::VARIABLES),
             model: None,
             time: 0.0,
@@ -91,7 +128,12 @@ impl<M: Model> Simulation<M> {
 
     /// The instantiation token (`guid`) of the model.
     pub fn token() -> String {
-        interface_token(M::NAME, M::VARIABLES)
+        let states: Vec<&str> = M::STATES.iter().map(|s| s.name).collect();
+        interface_token(&format!("{}|{}", M::NAME, states.join(",")), M::VARIABLES)
+    }
+
+    pub fn kind(&self) -> Kind {
+        self.kind
     }
 
     pub fn phase(&self) -> Phase {
@@ -180,7 +222,10 @@ impl<M: Model> Simulation<M> {
                 self.model = Some(m);
                 self.time = self.start_time;
                 self.outputs_dirty = false;
-                self.phase = Phase::StepComplete;
+                self.phase = match self.kind {
+                    Kind::CoSimulation => Phase::StepComplete,
+                    Kind::ModelExchange => Phase::EventMode,
+                };
                 Ok(())
             }
             Err(e) => Err(CallError::new(format!("initialisation failed: {e}"))),
@@ -189,17 +234,27 @@ impl<M: Model> Simulation<M> {
 
     /// Which variables may be set in the current state (FMI 2.0 §2.2.7, §4.2.4).
     fn check_settable(&self, vr: u32, fname: &str) -> CallResult<()> {
-        let var = M::VARIABLES
-            .get(vr as usize)
-            .ok_or_else(|| CallError::new(format!("{fname}: unknown value reference {vr}")))?;
+        let var = M::VARIABLES.get(vr as usize).ok_or_else(|| {
+            if Self::me_variable(vr).is_some() {
+                CallError::new(format!(
+                    "{fname}: value reference {vr} is a continuous state or its derivative: set states with fmi2SetContinuousStates"
+                ))
+            } else {
+                CallError::new(format!("{fname}: unknown value reference {vr}"))
+            }
+        })?;
         let ok = match self.phase {
             Phase::Instantiated | Phase::InitializationMode => {
                 var.variability != Variability::Constant && var.has_start()
             }
-            Phase::StepComplete => {
+            Phase::StepComplete | Phase::EventMode => {
                 var.causality == Causality::Input
                     || (var.causality == Causality::Parameter
                         && var.variability == Variability::Tunable)
+            }
+            // ME between events: continuous inputs only (§3.2.3)
+            Phase::ContinuousTimeMode => {
+                var.causality == Causality::Input && var.variability == Variability::Continuous
             }
             _ => false,
         };
@@ -213,7 +268,23 @@ impl<M: Model> Simulation<M> {
         }
     }
 
+    /// A value reference after the table: (state index, is derivative).
+    pub fn me_variable(vr: u32) -> Option<(usize, bool)> {
+        let (n, k) = (M::VARIABLES.len(), M::STATES.len());
+        let i = (vr as usize).checked_sub(n)?;
+        (i < 2 * k).then(|| (i % k, i >= k))
+    }
+
     fn check_type(vr: u32, ty: VarType, fname: &str) -> CallResult<&'static crate::variables::Var> {
+        if Self::me_variable(vr).is_some() {
+            return if ty == VarType::Real {
+                Ok(&STATE_VAR)
+            } else {
+                Err(CallError::new(format!(
+                    "{fname}: value reference {vr} is a Real (a continuous state or derivative), not a {ty:?}"
+                )))
+            };
+        }
         let var = M::VARIABLES
             .get(vr as usize)
             .ok_or_else(|| CallError::new(format!("{fname}: unknown value reference {vr}")))?;
@@ -241,6 +312,8 @@ impl<M: Model> Simulation<M> {
                 Phase::Instantiated,
                 Phase::InitializationMode,
                 Phase::StepComplete,
+                Phase::EventMode,
+                Phase::ContinuousTimeMode,
             ],
         )?;
         if vrs.len() != values.len() {
@@ -308,6 +381,11 @@ impl<M: Model> Simulation<M> {
         values: &[f64],
     ) -> CallResult<()> {
         let fname = "fmi2SetRealInputDerivatives";
+        if self.kind != Kind::CoSimulation {
+            return Err(CallError::new(format!(
+                "{fname}: a co-simulation function; this instance is Model Exchange"
+            )));
+        }
         self.require(
             fname,
             &[
@@ -364,12 +442,14 @@ impl<M: Model> Simulation<M> {
         Ok(())
     }
 
-    const GET_PHASES: [Phase; 5] = [
+    const GET_PHASES: [Phase; 7] = [
         Phase::InitializationMode,
         Phase::StepComplete,
         Phase::StepFailed,
         Phase::Terminated,
         Phase::Error,
+        Phase::EventMode,
+        Phase::ContinuousTimeMode,
     ];
 
     /// Recompute outputs that depend on inputs set since the last step.
@@ -378,7 +458,9 @@ impl<M: Model> Simulation<M> {
             return;
         }
         match (&self.model, self.phase) {
-            (Some(m), Phase::StepComplete) => m.write_outputs(&mut self.store, self.time),
+            (Some(m), Phase::StepComplete | Phase::EventMode | Phase::ContinuousTimeMode) => {
+                m.write_outputs(&mut self.store, self.time)
+            }
             (_, Phase::InitializationMode) => {
                 // outputs at the initial point for the current parameters and inputs
                 if let Ok(m) = M::initialize(&self.store, self.start_time) {
@@ -396,7 +478,13 @@ impl<M: Model> Simulation<M> {
             Self::check_type(*vr, VarType::Real, "fmi2GetReal")?;
         }
         self.refresh_outputs();
-        Ok(vrs.iter().map(|vr| self.store.real(*vr)).collect())
+        Ok(vrs
+            .iter()
+            .map(|vr| match Self::me_variable(*vr) {
+                None => self.store.real(*vr),
+                Some((k, der)) => self.me_value(k, der),
+            })
+            .collect())
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>> {
@@ -423,6 +511,11 @@ impl<M: Model> Simulation<M> {
     /// fmi2SetFMUstate or fmi2Reset); a bad argument changes nothing.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<Vec<Event>> {
         self.require("fmi2DoStep", &[Phase::StepComplete])?;
+        if self.kind != Kind::CoSimulation {
+            return Err(CallError::new(
+                "fmi2DoStep: this instance was instantiated for Model Exchange",
+            ));
+        }
         if !(h.is_finite() && h > 0.0) {
             return Err(CallError::new(format!(
                 "fmi2DoStep: communicationStepSize = {h} must be finite and > 0"
@@ -471,8 +564,218 @@ impl<M: Model> Simulation<M> {
         }
     }
 
+    // ------------------------------------------------------------ Model Exchange
+
+    fn require_me(&self, fname: &str) -> CallResult<()> {
+        if self.kind == Kind::ModelExchange {
+            Ok(())
+        } else {
+            Err(CallError::new(format!(
+                "{fname}: this instance was instantiated for co-simulation; Model Exchange functions need fmuType = fmi2ModelExchange"
+            )))
+        }
+    }
+
+    /// State `k` or its derivative, for fmi2GetReal of the ME variables.
+    fn me_value(&self, k: usize, der: bool) -> f64 {
+        match (&self.model, der) {
+            (Some(m), false) => m.continuous_states().get(k).copied().unwrap_or(0.0),
+            (Some(m), true) => m
+                .derivatives(&self.store, self.time)
+                .get(k)
+                .copied()
+                .unwrap_or(0.0),
+            // before initialisation: the states are not computed yet
+            (None, _) => 0.0,
+        }
+    }
+
+    fn model_or_err(&self, fname: &str) -> CallResult<&M> {
+        self.model
+            .as_ref()
+            .ok_or_else(|| CallError::new(format!("{fname}: the model is not initialised yet")))
+    }
+
+    /// The ME read functions' common checks: kind, state, array length.
+    fn me_read(&self, fname: &str, n: usize, what: &str) -> CallResult<()> {
+        self.require_me(fname)?;
+        self.require(fname, &ME_READ)?;
+        if n != M::STATES.len() && what != "event indicators" {
+            return Err(CallError::new(format!(
+                "{fname}: {what} has {n} elements, the model has {} continuous states",
+                M::STATES.len()
+            )));
+        }
+        Ok(())
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) -> CallResult<()> {
+        self.require_me("fmi2SetTime")?;
+        self.require(
+            "fmi2SetTime",
+            &[Phase::EventMode, Phase::ContinuousTimeMode],
+        )?;
+        if !t.is_finite() {
+            return Err(CallError::new(format!(
+                "fmi2SetTime: time = {t} is not finite"
+            )));
+        }
+        self.time = t;
+        self.outputs_dirty = true;
+        Ok(())
+    }
+
+    /// fmi2SetContinuousStates: all of them, finite.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult<()> {
+        let f = "fmi2SetContinuousStates";
+        self.require_me(f)?;
+        self.require(f, &[Phase::ContinuousTimeMode])?;
+        if x.len() != M::STATES.len() {
+            return Err(CallError::new(format!(
+                "{f}: nx = {}, the model has {} continuous states",
+                x.len(),
+                M::STATES.len()
+            )));
+        }
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return Err(CallError::new(format!(
+                "{f}: {} = {} is not finite",
+                M::STATES[k].name,
+                x[k]
+            )));
+        }
+        let Some(m) = self.model.as_mut() else {
+            return Err(CallError::new(format!(
+                "{f}: the model is not initialised yet"
+            )));
+        };
+        m.set_continuous_states(x);
+        self.outputs_dirty = true;
+        Ok(())
+    }
+
+    pub fn get_continuous_states(&self, n: usize) -> CallResult<Vec<f64>> {
+        let f = "fmi2GetContinuousStates";
+        self.me_read(f, n, "x")?;
+        if self.phase == Phase::InitializationMode && self.model.is_none() {
+            // the initial state for the current parameters and inputs
+            return M::initialize(&self.store, self.start_time)
+                .map(|m| m.continuous_states())
+                .map_err(|e| CallError::new(format!("{f}: {e}")));
+        }
+        Ok(self.model_or_err(f)?.continuous_states())
+    }
+
+    pub fn get_derivatives(&self, n: usize) -> CallResult<Vec<f64>> {
+        let f = "fmi2GetDerivatives";
+        self.me_read(f, n, "derivatives")?;
+        if self.phase == Phase::InitializationMode && self.model.is_none() {
+            return M::initialize(&self.store, self.start_time)
+                .map(|m| m.derivatives(&self.store, self.start_time))
+                .map_err(|e| CallError::new(format!("{f}: {e}")));
+        }
+        let d = self.model_or_err(f)?.derivatives(&self.store, self.time);
+        if let Some(k) = d.iter().position(|v| !v.is_finite()) {
+            return Err(CallError::new(format!(
+                "{f}: der({}) = {} at t = {} (the state is outside the model's physical range)",
+                M::STATES[k].name,
+                d[k],
+                self.time
+            )));
+        }
+        Ok(d)
+    }
+
+    /// fmi2GetEventIndicators: the model's switches are regularised or
+    /// handled inside its equations (docs/model_exchange.md): none.
+    pub fn get_event_indicators(&self, n: usize) -> CallResult<Vec<f64>> {
+        let f = "fmi2GetEventIndicators";
+        self.me_read(f, n, "event indicators")?;
+        if n != 0 {
+            return Err(CallError::new(format!(
+                "{f}: ni = {n}, the model has 0 event indicators"
+            )));
+        }
+        Ok(Vec::new())
+    }
+
+    pub fn get_nominals(&self, n: usize) -> CallResult<Vec<f64>> {
+        let f = "fmi2GetNominalsOfContinuousStates";
+        self.require_me(f)?;
+        self.require(
+            f,
+            &[
+                Phase::Instantiated,
+                Phase::EventMode,
+                Phase::ContinuousTimeMode,
+                Phase::Terminated,
+                Phase::Error,
+            ],
+        )?;
+        if n != M::STATES.len() {
+            return Err(CallError::new(format!(
+                "{f}: nx = {n}, the model has {} continuous states",
+                M::STATES.len()
+            )));
+        }
+        Ok(M::STATES.iter().map(|s| s.nominal).collect())
+    }
+
+    pub fn enter_event_mode(&mut self) -> CallResult<()> {
+        self.require_me("fmi2EnterEventMode")?;
+        self.require(
+            "fmi2EnterEventMode",
+            &[Phase::EventMode, Phase::ContinuousTimeMode],
+        )?;
+        self.phase = Phase::EventMode;
+        Ok(())
+    }
+
+    /// fmi2NewDiscreteStates: no discrete states; the next time event.
+    pub fn new_discrete_states(&mut self) -> CallResult<EventInfo> {
+        let f = "fmi2NewDiscreteStates";
+        self.require_me(f)?;
+        self.require(f, &[Phase::EventMode])?;
+        let m = self.model_or_err(f)?;
+        Ok(EventInfo {
+            next_event_time: m.next_time_event(&self.store, self.time),
+        })
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult<()> {
+        self.require_me("fmi2EnterContinuousTimeMode")?;
+        self.require("fmi2EnterContinuousTimeMode", &[Phase::EventMode])?;
+        self.phase = Phase::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// fmi2CompletedIntegratorStep: the physical events since the last one.
+    pub fn completed_integrator_step(&mut self) -> CallResult<Vec<Event>> {
+        let f = "fmi2CompletedIntegratorStep";
+        self.require_me(f)?;
+        self.require(f, &[Phase::ContinuousTimeMode])?;
+        let t = self.time;
+        let Some(m) = self.model.as_mut() else {
+            return Err(CallError::new(format!(
+                "{f}: the model is not initialised yet"
+            )));
+        };
+        let mut events = Vec::new();
+        m.integrator_step_completed(&self.store, t, &mut events);
+        Ok(events)
+    }
+
     pub fn terminate(&mut self) -> CallResult<()> {
-        self.require("fmi2Terminate", &[Phase::StepComplete, Phase::StepFailed])?;
+        self.require(
+            "fmi2Terminate",
+            &[
+                Phase::StepComplete,
+                Phase::StepFailed,
+                Phase::EventMode,
+                Phase::ContinuousTimeMode,
+            ],
+        )?;
         self.phase = Phase::Terminated;
         Ok(())
     }
@@ -488,19 +791,23 @@ impl<M: Model> Simulation<M> {
                 Phase::StepFailed,
                 Phase::Terminated,
                 Phase::Error,
+                Phase::EventMode,
+                Phase::ContinuousTimeMode,
             ],
         )?;
-        *self = Self::new();
+        *self = Self::new_kind(self.kind);
         Ok(())
     }
 
-    const STATE_PHASES: [Phase; 6] = [
+    const STATE_PHASES: [Phase; 8] = [
         Phase::Instantiated,
         Phase::InitializationMode,
         Phase::StepComplete,
         Phase::StepFailed,
         Phase::Terminated,
         Phase::Error,
+        Phase::EventMode,
+        Phase::ContinuousTimeMode,
     ];
 
     /// fmi2GetFMUstate: a full copy of the instance.
@@ -509,9 +816,15 @@ impl<M: Model> Simulation<M> {
         Ok(self.clone())
     }
 
-    /// fmi2SetFMUstate.
+    /// fmi2SetFMUstate (a state of the other interface kind is refused).
     pub fn set_state(&mut self, state: &Self) -> CallResult<()> {
         self.require("fmi2SetFMUstate", &Self::STATE_PHASES)?;
+        if state.kind != self.kind {
+            return Err(CallError::new(format!(
+                "fmi2SetFMUstate: the state is of a {:?} instance, this one is {:?}",
+                state.kind, self.kind
+            )));
+        }
         *self = state.clone();
         Ok(())
     }

@@ -207,6 +207,15 @@ pub const UNITS: &[UnitDef] = &[
         display: &[("deg", std::f64::consts::PI / 180.0)],
     },
     UnitDef {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        a: 0,
+        rad: 1,
+        display: &[],
+    },
+    UnitDef {
         name: "Wb",
         kg: 1,
         m: 2,

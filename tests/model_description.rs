@@ -103,10 +103,16 @@ fn token_changes_with_the_interface() {
     use hydroservo::variables::interface_token;
     for m in models() {
         let t = (m.token)();
-        assert_eq!(t, interface_token(m.name, m.variables));
+        let states: Vec<&str> = m.states.iter().map(|s| s.name).collect();
+        let name = format!("{}|{}", m.name, states.join(","));
+        assert_eq!(t, interface_token(&name, m.variables));
+        let mut renamed_state = states.clone();
+        renamed_state[0] = "renamed";
+        let other_name = format!("{}|{}", m.name, renamed_state.join(","));
+        assert_ne!(t, interface_token(&other_name, m.variables));
         let mut other: Vec<_> = m.variables.to_vec();
         other[0].name = "renamed";
-        assert_ne!(t, interface_token(m.name, &other));
+        assert_ne!(t, interface_token(&name, &other));
         assert!(
             t.starts_with('{') && t.ends_with('}') && t.len() == 38,
             "{t}"
@@ -156,7 +162,37 @@ fn xml_declares_units_display_units_and_exact_structure() {
             .iter()
             .filter(|v| v.causality == Causality::CalculatedParameter)
             .count();
-        assert_eq!(init.matches("<Unknown").count(), outputs + calculated);
+        let k = m.states.len();
+        assert_eq!(
+            init.matches("<Unknown").count(),
+            outputs + calculated + 2 * k
+        );
+        // Model Exchange: every state has a derivative variable pointing back at it
+        assert!(
+            xml.contains("<ModelExchange modelIdentifier="),
+            "{}",
+            m.name
+        );
+        let ders = xml
+            .split("<Derivatives>")
+            .nth(1)
+            .and_then(|s| s.split("</Derivatives>").next())
+            .unwrap_or("");
+        assert_eq!(ders.matches("<Unknown").count(), k, "{}", m.name);
+        let n = m.variables.len();
+        for (j, st) in m.states.iter().enumerate() {
+            assert!(xml.contains(&format!(
+                "name=\"{}\" valueReference=\"{}\"",
+                st.name,
+                n + j
+            )));
+            assert!(xml.contains(&format!(
+                "name=\"der({})\" valueReference=\"{}\"",
+                st.name,
+                n + k + j
+            )));
+            assert!(xml.contains(&format!("<Real derivative=\"{}\"/>", n + j + 1)));
+        }
         assert!(xml.contains("canHandleVariableCommunicationStepSize=\"true\""));
         assert!(xml.contains("canGetAndSetFMUstate=\"true\""));
         assert!(xml.contains("canSerializeFMUstate=\"true\""));

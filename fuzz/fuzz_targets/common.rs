@@ -56,10 +56,12 @@ impl Bytes<'_> {
     }
 }
 
-/// Instantiate model `k` (mod the number of models); NULL if refused.
+/// Instantiate model `k` (mod the number of models) for co-simulation, or
+/// for Model Exchange when bit 7 of `k` is set; NULL if refused.
 pub fn instantiate(k: u8, name: &str) -> fmi2Component {
     let models = hydroservo::registry::models();
-    let entry = &models[k as usize % models.len()];
+    let entry = &models[(k & 0x7f) as usize % models.len()];
+    let kind = if k & 0x80 != 0 { FMI2_MODEL_EXCHANGE } else { FMI2_COSIMULATION };
     let guid = CString::new((entry.token)()).unwrap_or_default();
     let cname = CString::new(name).unwrap_or_default();
     let callbacks = fmi2CallbackFunctions {
@@ -73,7 +75,7 @@ pub fn instantiate(k: u8, name: &str) -> fmi2Component {
     unsafe {
         fmi2Instantiate(
             cname.as_ptr(),
-            FMI2_COSIMULATION,
+            kind,
             guid.as_ptr(),
             std::ptr::null(),
             &callbacks,

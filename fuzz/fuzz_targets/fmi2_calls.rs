@@ -39,7 +39,7 @@ fuzz_target!(|data: &[u8]| {
     let mut ops = 0;
     while !b.is_empty() && ops < MAX_OPS {
         ops += 1;
-        let op = b.u8() % 22;
+        let op = b.u8() % 26;
         let slot = (b.u8() & 1) as usize;
         let c = inst[slot];
         let n = (b.u8() % 4) as usize;
@@ -199,6 +199,31 @@ fuzz_target!(|data: &[u8]| {
                     check(fmi2GetDirectionalDerivative(c, vr, nn, vr, nn, seed.as_ptr(), out.as_mut_ptr()));
                     check(fmi2GetRealOutputDerivatives(c, vr, nn, order.as_ptr(), out.as_mut_ptr()));
                     check(fmi2CancelStep(c));
+                }
+                22 => {
+                    check(fmi2SetTime(c, b.f64()));
+                    let xs: Vec<f64> = (0..(b.u8() % 9)).map(|_| b.f64()).collect();
+                    let p = if null_arrays { std::ptr::null() } else { xs.as_ptr() };
+                    check(fmi2SetContinuousStates(c, p, xs.len()));
+                }
+                23 => {
+                    let mut info = fmi2EventInfo::default();
+                    check(fmi2EnterEventMode(c));
+                    check(fmi2NewDiscreteStates(c, if null_arrays { std::ptr::null_mut() } else { &mut info }));
+                    check(fmi2EnterContinuousTimeMode(c));
+                }
+                24 => {
+                    let (mut enter, mut stop) = (0, 0);
+                    check(fmi2CompletedIntegratorStep(c, FMI2_TRUE, &mut enter, &mut stop));
+                }
+                25 => {
+                    let n = (b.u8() % 9) as usize;
+                    let mut out = vec![0.0; n];
+                    let p = if null_arrays { std::ptr::null_mut() } else { out.as_mut_ptr() };
+                    check(fmi2GetContinuousStates(c, p, n));
+                    check(fmi2GetDerivatives(c, p, n));
+                    check(fmi2GetEventIndicators(c, p, n));
+                    check(fmi2GetNominalsOfContinuousStates(c, p, n));
                 }
                 _ => {
                     // a foreign pointer as instance and as state

@@ -45,6 +45,15 @@ pub fn call(
         let Some(inst) = (unsafe { instance(c) }) else {
             return FMI2_ERROR;
         };
+        if let Some(kind) = state_table::interface(fname) {
+            if kind != inst.slave.kind() {
+                let why = format!(
+                    "{fname} is a {kind:?} function; this instance was instantiated for {:?}",
+                    inst.slave.kind()
+                );
+                return inst.error(&CallError::new(why));
+            }
+        }
         let phase = inst.slave.phase();
         if !state_table::allowed(fname, phase) {
             let why = if phase == Phase::Fatal {

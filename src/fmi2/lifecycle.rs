@@ -7,7 +7,7 @@ use super::instance::{log_raw, Instance, INSTANCE_MAGIC};
 use super::live::{self, Kind};
 use super::types::*;
 use crate::registry;
-use crate::simulation::CallError;
+use crate::simulation::{CallError, Kind as FmuKind};
 use libc::size_t;
 use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -52,11 +52,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if name.is_empty() {
             return fail("fmi2Instantiate: instanceName is NULL or empty".into());
         }
-        if fmuType != FMI2_COSIMULATION {
-            return fail(format!(
-                "fmi2Instantiate: fmuType = {fmuType}: this FMU supports co-simulation (1) only"
-            ));
-        }
+        let kind = match fmuType {
+            FMI2_COSIMULATION => FmuKind::CoSimulation,
+            FMI2_MODEL_EXCHANGE => FmuKind::ModelExchange,
+            _ => {
+                return fail(format!(
+                    "fmi2Instantiate: fmuType = {fmuType}: neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                ))
+            }
+        };
         // SAFETY: see above
         let Some(guid) = (unsafe { opt_str(fmuGUID) }) else {
             return fail("fmi2Instantiate: fmuGUID is NULL".into());
@@ -88,7 +92,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             callbacks,
             logging_on: on,
             categories,
-            slave: (entry.make)(),
+            slave: (entry.make)(kind),
             string_buffer: Vec::new(),
             recorder: None,
         });

@@ -23,6 +23,16 @@ fn check(status: fmi2Status, what: &str) -> Result<(), String> {
 /// `fmi2Instantiate` of model `model` (by name) as `name`, without a host
 /// logger: the raw handle (also for the FMI layer's own unit tests).
 pub(crate) fn instantiate(model: &str, name: &str) -> Result<fmi2Component, String> {
+    instantiate_as(model, name, FMI2_COSIMULATION)
+}
+
+/// As [`instantiate`], for Model Exchange.
+#[cfg(test)]
+pub(crate) fn instantiate_me(model: &str, name: &str) -> Result<fmi2Component, String> {
+    instantiate_as(model, name, FMI2_MODEL_EXCHANGE)
+}
+
+fn instantiate_as(model: &str, name: &str, kind: fmi2Type) -> Result<fmi2Component, String> {
     let entry = crate::registry::models()
         .into_iter()
         .find(|m| m.name == model)
@@ -41,7 +51,7 @@ pub(crate) fn instantiate(model: &str, name: &str) -> Result<fmi2Component, Stri
     let c = unsafe {
         fmi2Instantiate(
             cname.as_ptr(),
-            FMI2_COSIMULATION,
+            kind,
             guid.as_ptr(),
             std::ptr::null(),
             &callbacks,

@@ -7,7 +7,8 @@
 //!
 //! - `call.rs`: handle lookup, the call wrapper, argument conversion
 //! - `state_table.rs`: the spec's table of allowed calls per state
-//! - `lifecycle.rs`, `get_set.rs`, `fmu_state.rs`, `cosim.rs`: the exports
+//! - `lifecycle.rs`, `get_set.rs`, `fmu_state.rs`, `cosim.rs`,
+//!   `model_exchange.rs`: the exports
 //! - `instance.rs`: one instance (callbacks, logging, recording)
 //! - `live.rs`: the registry of live instance and state handles
 
@@ -23,6 +24,7 @@ mod instance;
 mod lifecycle;
 mod live;
 pub mod local;
+mod model_exchange;
 mod signatures;
 pub mod state_table;
 #[cfg(test)]
@@ -35,6 +37,7 @@ pub use cosim::*;
 pub use fmu_state::*;
 pub use get_set::*;
 pub use lifecycle::*;
+pub use model_exchange::*;
 
 /// All exports, for the in-crate hosts (`local.rs`, `signatures.rs`, tests).
 mod exports {
@@ -42,4 +45,5 @@ mod exports {
     pub use super::fmu_state::*;
     pub use super::get_set::*;
     pub use super::lifecycle::*;
+    pub use super::model_exchange::*;
 }

@@ -1,6 +1,8 @@
-//! The FMI 2.0 co-simulation state table (spec §4.2.4, "Calling sequence"):
-//! in which states each function that takes an `fmi2Component` may be
-//! called. It is the one place the ABI layer decides "not allowed in this
+//! The FMI 2.0 state tables (co-simulation §4.2.4, Model Exchange §3.2.3),
+//! merged: in which states each function that takes an `fmi2Component` may
+//! be called (a co-simulation instance never enters the ME states and vice
+//! versa; a function of the other interface is refused by the call wrapper,
+//! see [`interface`]). It is the one place the ABI layer decides "not allowed in this
 //! state"; a refused call returns fmi2Error, logs the reason and changes
 //! nothing. `fmi2Instantiate`, `fmi2GetTypesPlatform` and `fmi2GetVersion`
 //! take no instance and are allowed always.
@@ -10,10 +12,10 @@
 //! `stepFailed` (fmi2DoStep never returns fmi2Discard: a failed solver step
 //! returns fmi2Error and enters `error`, see `Simulation::do_step`).
 
-use crate::simulation::Phase;
+use crate::simulation::{Kind, Phase};
 
 /// A set of [`Phase`]s as bits.
-pub type Mask = u8;
+pub type Mask = u16;
 
 pub const fn bit(p: Phase) -> Mask {
     1 << p as u8
@@ -25,11 +27,16 @@ const STEP_COMPLETE: Mask = bit(Phase::StepComplete);
 const STEP_FAILED: Mask = bit(Phase::StepFailed);
 const TERMINATED: Mask = bit(Phase::Terminated);
 const ERROR: Mask = bit(Phase::Error);
+const EVENT: Mask = bit(Phase::EventMode);
+const CONTINUOUS: Mask = bit(Phase::ContinuousTimeMode);
 
 /// Every state but Fatal (the spec's column for fmi2FreeInstance).
-const LIVE: Mask = INSTANTIATED | INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
-const GET: Mask = INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
-const SET: Mask = INSTANTIATED | INIT | STEP_COMPLETE;
+const LIVE: Mask =
+    INSTANTIATED | INIT | EVENT | CONTINUOUS | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
+const GET: Mask = INIT | EVENT | CONTINUOUS | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
+const SET_REAL: Mask = INSTANTIATED | INIT | EVENT | CONTINUOUS | STEP_COMPLETE;
+const SET: Mask = INSTANTIATED | INIT | EVENT | STEP_COMPLETE;
+const ME_READ: Mask = INIT | EVENT | CONTINUOUS | TERMINATED | ERROR;
 const STATUS: Mask = STEP_COMPLETE | STEP_FAILED | TERMINATED;
 
 /// The spec's table, one row per exported function with an instance.
@@ -39,13 +46,16 @@ pub const TABLE: &[(&str, Mask)] = &[
     ("fmi2SetupExperiment", INSTANTIATED),
     ("fmi2EnterInitializationMode", INSTANTIATED),
     ("fmi2ExitInitializationMode", INIT),
-    ("fmi2Terminate", STEP_COMPLETE | STEP_FAILED),
+    (
+        "fmi2Terminate",
+        EVENT | CONTINUOUS | STEP_COMPLETE | STEP_FAILED,
+    ),
     ("fmi2Reset", LIVE),
     ("fmi2GetReal", GET),
     ("fmi2GetInteger", GET),
     ("fmi2GetBoolean", GET),
     ("fmi2GetString", GET),
-    ("fmi2SetReal", SET),
+    ("fmi2SetReal", SET_REAL),
     ("fmi2SetInteger", SET),
     ("fmi2SetBoolean", SET),
     ("fmi2SetString", SET),
@@ -56,7 +66,11 @@ pub const TABLE: &[(&str, Mask)] = &[
     ("fmi2SerializeFMUstate", LIVE),
     ("fmi2DeSerializeFMUstate", LIVE),
     ("fmi2GetDirectionalDerivative", GET),
-    ("fmi2SetRealInputDerivatives", SET),
+    // co-simulation
+    (
+        "fmi2SetRealInputDerivatives",
+        INSTANTIATED | INIT | STEP_COMPLETE,
+    ),
     (
         "fmi2GetRealOutputDerivatives",
         STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR,
@@ -69,7 +83,57 @@ pub const TABLE: &[(&str, Mask)] = &[
     ("fmi2GetIntegerStatus", STATUS),
     ("fmi2GetBooleanStatus", STATUS),
     ("fmi2GetStringStatus", STATUS),
+    // Model Exchange
+    ("fmi2EnterEventMode", EVENT | CONTINUOUS),
+    ("fmi2NewDiscreteStates", EVENT),
+    ("fmi2EnterContinuousTimeMode", EVENT),
+    ("fmi2CompletedIntegratorStep", CONTINUOUS),
+    ("fmi2SetTime", EVENT | CONTINUOUS),
+    ("fmi2SetContinuousStates", CONTINUOUS),
+    ("fmi2GetEventIndicators", ME_READ),
+    ("fmi2GetContinuousStates", ME_READ),
+    ("fmi2GetDerivatives", ME_READ),
+    (
+        "fmi2GetNominalsOfContinuousStates",
+        INSTANTIATED | EVENT | CONTINUOUS | TERMINATED | ERROR,
+    ),
 ];
+
+/// The functions of one interface only; every other row is common.
+const CO_SIMULATION_ONLY: &[&str] = &[
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+const MODEL_EXCHANGE_ONLY: &[&str] = &[
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetNominalsOfContinuousStates",
+];
+
+/// The interface `fname` belongs to, None for the common functions.
+pub fn interface(fname: &str) -> Option<Kind> {
+    if CO_SIMULATION_ONLY.contains(&fname) {
+        Some(Kind::CoSimulation)
+    } else if MODEL_EXCHANGE_ONLY.contains(&fname) {
+        Some(Kind::ModelExchange)
+    } else {
+        None
+    }
+}
 
 /// The states in which `fname` is allowed (none for a name not in the table).
 pub fn mask(fname: &str) -> Mask {
@@ -83,9 +147,11 @@ pub fn allowed(fname: &str, phase: Phase) -> bool {
     mask(fname) & bit(phase) != 0
 }
 
-pub const ALL_PHASES: [Phase; 7] = [
+pub const ALL_PHASES: [Phase; 9] = [
     Phase::Instantiated,
     Phase::InitializationMode,
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
     Phase::StepComplete,
     Phase::StepFailed,
     Phase::Terminated,
@@ -103,6 +169,8 @@ pub fn phase_name(p: Phase) -> &'static str {
         Phase::Terminated => "terminated",
         Phase::Error => "error",
         Phase::Fatal => "fatal",
+        Phase::EventMode => "eventMode",
+        Phase::ContinuousTimeMode => "continuousTimeMode",
     }
 }
 

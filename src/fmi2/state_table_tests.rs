@@ -14,7 +14,7 @@ use super::live::tests::PANIC_IN_STEP;
 use super::state_table::{self, phase_name, ALL_PHASES, TABLE};
 use super::types::*;
 use crate::registry;
-use crate::simulation::{fault::FAIL_IN_STEP, Phase};
+use crate::simulation::{fault::FAIL_IN_STEP, Kind, Phase};
 use crate::variables::Causality;
 use std::ffi::CString;
 
@@ -33,10 +33,19 @@ fn phase_of(c: fmi2Component) -> Phase {
     unsafe { &*(c as *const Instance) }.slave.phase()
 }
 
-/// A fresh instance of `model`, driven into `phase` through the ABI.
+/// A fresh co-simulation instance of `model`, driven into `phase` through the ABI.
 fn instance_in(model: &str, phase: Phase) -> fmi2Component {
+    instance_of(model, Kind::CoSimulation, phase)
+}
+
+/// A fresh instance of `model` for interface `kind`, driven into `phase`.
+fn instance_of(model: &str, kind: Kind, phase: Phase) -> fmi2Component {
     super::live::tests::quiet_injected_panics();
-    let c = super::local::instantiate(model, "table").expect("instantiate");
+    let c = match kind {
+        Kind::CoSimulation => super::local::instantiate(model, "table"),
+        Kind::ModelExchange => super::local::instantiate_me(model, "table"),
+    }
+    .expect("instantiate");
     let h = 1e-3;
     // SAFETY: c is live; each call's status is checked
     unsafe {
@@ -49,6 +58,17 @@ fn instance_in(model: &str, phase: Phase) -> fmi2Component {
             return c;
         }
         assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);
+        if kind == Kind::ModelExchange {
+            match phase {
+                Phase::EventMode => {}
+                Phase::ContinuousTimeMode => assert_eq!(fmi2EnterContinuousTimeMode(c), FMI2_OK),
+                Phase::Terminated => assert_eq!(fmi2Terminate(c), FMI2_OK),
+                other => panic!("not reached for Model Exchange here: {other:?}"),
+            }
+            assert_eq!(phase_of(c), phase);
+            take_logged();
+            return c;
+        }
         assert_eq!(fmi2DoStep(c, 0.0, h, FMI2_TRUE), FMI2_OK);
         match phase {
             Phase::StepComplete => {}
@@ -99,6 +119,8 @@ fn invoke(fname: &str, c: fmi2Component, model: &str, spare_state: fmi2FMUstate)
     let mut status = FMI2_OK;
     let mut size: usize = 0;
     let mut bytes = vec![0u8; 1 << 16];
+    let nx = entry.states.len();
+    let mut states = vec![0.0; nx];
     // SAFETY: every pointer below points to live storage of the length passed
     unsafe {
         match fname {
@@ -210,6 +232,31 @@ fn invoke(fname: &str, c: fmi2Component, model: &str, spare_state: fmi2FMUstate)
             "fmi2GetIntegerStatus" => fmi2GetIntegerStatus(c, FMI2_DO_STEP_STATUS, &mut int[0]),
             "fmi2GetBooleanStatus" => fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut bool_status),
             "fmi2GetStringStatus" => fmi2GetStringStatus(c, FMI2_PENDING_STATUS, &mut string[0]),
+            "fmi2EnterEventMode" => fmi2EnterEventMode(c),
+            "fmi2NewDiscreteStates" => {
+                let mut info = fmi2EventInfo::default();
+                fmi2NewDiscreteStates(c, &mut info)
+            }
+            "fmi2EnterContinuousTimeMode" => fmi2EnterContinuousTimeMode(c),
+            "fmi2CompletedIntegratorStep" => {
+                let (mut enter, mut stop) = (FMI2_TRUE, FMI2_TRUE);
+                fmi2CompletedIntegratorStep(c, FMI2_TRUE, &mut enter, &mut stop)
+            }
+            "fmi2SetTime" => fmi2SetTime(c, (*(c as *const Instance)).slave.time()),
+            "fmi2SetContinuousStates" => {
+                // the current states (or the nominals where there are none yet)
+                let slave = &(*(c as *const Instance)).slave;
+                let x = slave
+                    .get_continuous_states(nx)
+                    .unwrap_or_else(|_| vec![1e-9; nx]);
+                fmi2SetContinuousStates(c, x.as_ptr(), nx)
+            }
+            "fmi2GetEventIndicators" => fmi2GetEventIndicators(c, states.as_mut_ptr(), 0),
+            "fmi2GetContinuousStates" => fmi2GetContinuousStates(c, states.as_mut_ptr(), nx),
+            "fmi2GetDerivatives" => fmi2GetDerivatives(c, states.as_mut_ptr(), nx),
+            "fmi2GetNominalsOfContinuousStates" => {
+                fmi2GetNominalsOfContinuousStates(c, states.as_mut_ptr(), nx)
+            }
             other => panic!("no caller for {other}: add it here"),
         }
     }
@@ -225,21 +272,44 @@ fn every_function_in_every_state_gets_the_status_the_spec_table_prescribes() {
         Phase::Error,
         Phase::Fatal,
     ];
+    let reached_me = [
+        Phase::Instantiated,
+        Phase::InitializationMode,
+        Phase::EventMode,
+        Phase::ContinuousTimeMode,
+        Phase::Terminated,
+    ];
     let mut checked = 0;
     for entry in registry::models() {
         let model = entry.name;
-        // a state to set/serialise: taken at the communication point after a step
+        // a state to set/serialise, one per interface: after a step (CS), in event mode (ME)
         let donor = instance_in(model, Phase::StepComplete);
+        let donor_me = instance_of(model, Kind::ModelExchange, Phase::EventMode);
         let mut spare: fmi2FMUstate = std::ptr::null_mut();
-        // SAFETY: donor is live
-        assert_eq!(unsafe { fmi2GetFMUstate(donor, &mut spare) }, FMI2_OK);
+        let mut spare_me: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: the donors are live
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(donor, &mut spare), FMI2_OK);
+            assert_eq!(fmi2GetFMUstate(donor_me, &mut spare_me), FMI2_OK);
+        }
+        let cases = reached
+            .iter()
+            .map(|p| (Kind::CoSimulation, *p))
+            .chain(reached_me.iter().map(|p| (Kind::ModelExchange, *p)));
+        let cases: Vec<(Kind, Phase)> = cases.collect();
         for (fname, _) in TABLE {
-            for &phase in &reached {
-                let c = instance_in(model, phase);
-                let got = invoke(fname, c, model, spare);
+            for &(kind, phase) in &cases {
+                let c = instance_of(model, kind, phase);
+                let state = if kind == Kind::CoSimulation {
+                    spare
+                } else {
+                    spare_me
+                };
+                let got = invoke(fname, c, model, state);
                 let logged = take_logged();
-                let allowed = state_table::allowed(fname, phase);
-                let case = format!("{model}: {fname} in {}", phase_name(phase));
+                let other_interface = state_table::interface(fname).is_some_and(|k| k != kind);
+                let allowed = state_table::allowed(fname, phase) && !other_interface;
+                let case = format!("{model} ({kind:?}): {fname} in {}", phase_name(phase));
                 if *fname == "fmi2FreeInstance" {
                     // void: the handle is gone afterwards in every state
                     assert!(
@@ -271,7 +341,12 @@ fn every_function_in_every_state_gets_the_status_the_spec_table_prescribes() {
                     );
                     if phase != Phase::Fatal {
                         let m = &logged[0].1;
-                        assert!(m.contains("not allowed in state"), "{case}: {m}");
+                        let why = if other_interface {
+                            "instantiated for"
+                        } else {
+                            "not allowed in state"
+                        };
+                        assert!(m.contains(why), "{case}: {m}");
                     }
                 }
                 // SAFETY: c is live (the FreeInstance row continued above)
@@ -282,16 +357,21 @@ fn every_function_in_every_state_gets_the_status_the_spec_table_prescribes() {
         // SAFETY: donor and its state are live
         unsafe {
             assert_eq!(fmi2FreeFMUstate(donor, &mut spare), FMI2_OK);
+            assert_eq!(fmi2FreeFMUstate(donor_me, &mut spare_me), FMI2_OK);
             fmi2FreeInstance(donor);
+            fmi2FreeInstance(donor_me);
         }
     }
     assert_eq!(
         checked,
-        registry::models().len() * TABLE.len() * reached.len()
+        registry::models().len() * TABLE.len() * (reached.len() + reached_me.len())
     );
     // every state of the table is either reached above or documented as never entered
     for p in ALL_PHASES {
-        assert!(reached.contains(&p) || p == Phase::StepFailed, "{p:?}");
+        assert!(
+            reached.contains(&p) || reached_me.contains(&p) || p == Phase::StepFailed,
+            "{p:?}"
+        );
     }
 }
 

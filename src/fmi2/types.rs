@@ -26,6 +26,7 @@ pub const FMI2_WARNING: fmi2Status = 1;
 pub const FMI2_DISCARD: fmi2Status = 2;
 pub const FMI2_ERROR: fmi2Status = 3;
 pub const FMI2_FATAL: fmi2Status = 4;
+pub const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
 pub const FMI2_COSIMULATION: fmi2Type = 1;
 pub const FMI2_TRUE: fmi2Boolean = 1;
 pub const FMI2_FALSE: fmi2Boolean = 0;
@@ -160,3 +161,38 @@ pub type fmi2GetRealStatusTYPE =
     unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status;
 pub type fmi2GetBooleanStatusTYPE =
     unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
+
+/// `fmi2EventInfo` (Model Exchange).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}
+
+// Model Exchange
+pub type fmi2EnterEventModeTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+pub type fmi2NewDiscreteStatesTYPE =
+    unsafe extern "C" fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status;
+pub type fmi2EnterContinuousTimeModeTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+pub type fmi2CompletedIntegratorStepTYPE = unsafe extern "C" fn(
+    fmi2Component,
+    fmi2Boolean,
+    *mut fmi2Boolean,
+    *mut fmi2Boolean,
+) -> fmi2Status;
+pub type fmi2SetTimeTYPE = unsafe extern "C" fn(fmi2Component, fmi2Real) -> fmi2Status;
+pub type fmi2SetContinuousStatesTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2Real, size_t) -> fmi2Status;
+pub type fmi2GetDerivativesTYPE =
+    unsafe extern "C" fn(fmi2Component, *mut fmi2Real, size_t) -> fmi2Status;
+pub type fmi2GetEventIndicatorsTYPE =
+    unsafe extern "C" fn(fmi2Component, *mut fmi2Real, size_t) -> fmi2Status;
+pub type fmi2GetContinuousStatesTYPE =
+    unsafe extern "C" fn(fmi2Component, *mut fmi2Real, size_t) -> fmi2Status;
+pub type fmi2GetNominalsOfContinuousStatesTYPE =
+    unsafe extern "C" fn(fmi2Component, *mut fmi2Real, size_t) -> fmi2Status;

@@ -68,6 +68,17 @@ void hydroservo_typecheck(void)
     fmi2GetIntegerStatusTYPE *p_getintegerstatus = fmi2GetIntegerStatus;
     fmi2GetBooleanStatusTYPE *p_getbooleanstatus = fmi2GetBooleanStatus;
     fmi2GetStringStatusTYPE *p_getstringstatus = fmi2GetStringStatus;
+    /* Model Exchange functions */
+    fmi2EnterEventModeTYPE *p_entereventmode = fmi2EnterEventMode;
+    fmi2NewDiscreteStatesTYPE *p_newdiscretestates = fmi2NewDiscreteStates;
+    fmi2EnterContinuousTimeModeTYPE *p_entercontinuoustimemode = fmi2EnterContinuousTimeMode;
+    fmi2CompletedIntegratorStepTYPE *p_completedintegratorstep = fmi2CompletedIntegratorStep;
+    fmi2SetTimeTYPE *p_settime = fmi2SetTime;
+    fmi2SetContinuousStatesTYPE *p_setcontinuousstates = fmi2SetContinuousStates;
+    fmi2GetDerivativesTYPE *p_getderivatives = fmi2GetDerivatives;
+    fmi2GetEventIndicatorsTYPE *p_geteventindicators = fmi2GetEventIndicators;
+    fmi2GetContinuousStatesTYPE *p_getcontinuousstates = fmi2GetContinuousStates;
+    fmi2GetNominalsOfContinuousStatesTYPE *p_getnominalsofcontinuousstates = fmi2GetNominalsOfContinuousStates;
 #ifdef TYPECHECK_MUST_FAIL
     /* negative control: SetReal takes const fmi2Real*, GetReal fmi2Real* */
     fmi2GetRealTYPE *p_wrong = fmi2SetReal;
@@ -108,6 +119,16 @@ void hydroservo_typecheck(void)
     (void)p_getintegerstatus;
     (void)p_getbooleanstatus;
     (void)p_getstringstatus;
+    (void)p_entereventmode;
+    (void)p_newdiscretestates;
+    (void)p_entercontinuoustimemode;
+    (void)p_completedintegratorstep;
+    (void)p_settime;
+    (void)p_setcontinuousstates;
+    (void)p_getderivatives;
+    (void)p_geteventindicators;
+    (void)p_getcontinuousstates;
+    (void)p_getnominalsofcontinuousstates;
 }
 
 #else /* the runtime host */
@@ -198,6 +219,16 @@ int main(int argc, char **argv)
     fmi2GetIntegerStatusTYPE *getIntegerStatus;
     fmi2GetBooleanStatusTYPE *getBooleanStatus;
     fmi2GetStringStatusTYPE *getStringStatus;
+    fmi2EnterEventModeTYPE *enterEventMode;
+    fmi2NewDiscreteStatesTYPE *newDiscreteStates;
+    fmi2EnterContinuousTimeModeTYPE *enterContinuousTimeMode;
+    fmi2CompletedIntegratorStepTYPE *completedIntegratorStep;
+    fmi2SetTimeTYPE *setTime;
+    fmi2SetContinuousStatesTYPE *setContinuousStates;
+    fmi2GetDerivativesTYPE *getDerivatives;
+    fmi2GetEventIndicatorsTYPE *getEventIndicators;
+    fmi2GetContinuousStatesTYPE *getContinuousStates;
+    fmi2GetNominalsOfContinuousStatesTYPE *getNominals;
     int ok = 1;
 
     fmi2CallbackFunctions callbacks;
@@ -258,9 +289,19 @@ int main(int argc, char **argv)
     LOAD(getIntegerStatus, fmi2GetIntegerStatus);
     LOAD(getBooleanStatus, fmi2GetBooleanStatus);
     LOAD(getStringStatus, fmi2GetStringStatus);
+    LOAD(enterEventMode, fmi2EnterEventMode);
+    LOAD(newDiscreteStates, fmi2NewDiscreteStates);
+    LOAD(enterContinuousTimeMode, fmi2EnterContinuousTimeMode);
+    LOAD(completedIntegratorStep, fmi2CompletedIntegratorStep);
+    LOAD(setTime, fmi2SetTime);
+    LOAD(setContinuousStates, fmi2SetContinuousStates);
+    LOAD(getDerivatives, fmi2GetDerivatives);
+    LOAD(getEventIndicators, fmi2GetEventIndicators);
+    LOAD(getContinuousStates, fmi2GetContinuousStates);
+    LOAD(getNominals, fmi2GetNominalsOfContinuousStates);
     if (!ok)
         return 1;
-    printf("symbols 34\n");
+    printf("symbols 44\n");
     printf("version %s\n", getVersion());
     printf("platform %s\n", getTypesPlatform());
 
@@ -298,6 +339,44 @@ int main(int argc, char **argv)
 
     CHECK(terminate(c));
     freeInstance(c);
+
+    /* Model Exchange: explicit Euler over 1 ms from the steady state at
+     * i_diff = 10 mA (the valve has 7 continuous states) */
+    {
+        enum { NX = 7 };
+        fmi2Real x[NX], dx[NX], nominal[NX], tm = 0.0;
+        fmi2EventInfo info;
+        fmi2Boolean enter = fmi2True, stop = fmi2True;
+        int j, s;
+        c = instantiate("chost_me", fmi2ModelExchange, argv[2], argv[3], &callbacks, fmi2False, fmi2False);
+        if (!c) {
+            fprintf(stderr, "fmi2Instantiate (Model Exchange) failed\n");
+            return 3;
+        }
+        CHECK(setupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0));
+        CHECK(setReal(c, &vr_i, 1, &i_step));
+        CHECK(enterInit(c));
+        CHECK(exitInit(c));
+        CHECK(newDiscreteStates(c, &info));
+        CHECK(enterContinuousTimeMode(c));
+        CHECK(getNominals(c, nominal, NX));
+        CHECK(getEventIndicators(c, NULL, 0));
+        for (s = 0; s < 1000; s++) {
+            CHECK(getContinuousStates(c, x, NX));
+            CHECK(getDerivatives(c, dx, NX));
+            for (j = 0; j < NX; j++)
+                x[j] += 1e-6 * dx[j];
+            tm += 1e-6;
+            CHECK(setTime(c, tm));
+            CHECK(setContinuousStates(c, x, NX));
+            CHECK(completedIntegratorStep(c, fmi2True, &enter, &stop));
+        }
+        CHECK(enterEventMode(c));
+        CHECK(getReal(c, vr_out, 2, out));
+        printf("me %.17g %.17g %d %d %g\n", out[0], out[1], (int)enter, (int)stop, nominal[2]);
+        CHECK(terminate(c));
+        freeInstance(c);
+    }
     if (dlclose(lib) != 0) {
         fprintf(stderr, "dlclose: %s\n", dlerror());
         return 5;

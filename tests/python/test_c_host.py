@@ -63,7 +63,19 @@ FMI2_COSIM = [
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
 ]
-FMI2_ALL = FMI2_COMMON + FMI2_COSIM
+FMI2_ME = [
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+]
+FMI2_ALL = FMI2_COMMON + FMI2_COSIM + FMI2_ME
 
 CFLAGS = ["-std=c11", "-Wall", "-Wextra", "-pedantic", "-Werror"]
 
@@ -193,7 +205,7 @@ def test_typecheck_negative_control_wrong_assignment(gcc, fmpy_c_code, include_d
         # size_t nvr -> int nvr
         ("fmi2GetReal", r"(fmi2Status fmi2GetReal\(fmi2Component c,\s*const fmi2ValueReference \*vr,\s*)size_t(\s+nvr)", r"\1int\2"),
         # fmi2Boolean -> int* for the last argument
-        ("fmi2DoStep", r"fmi2Boolean(\s+noSetFMUStatePriorToCurrentPoint)", r"int *\1"),
+        ("fmi2DoStep", r"(fmi2Real\s+communicationStepSize,\s+)fmi2Boolean(\s+noSetFMUStatePriorToCurrentPoint)", r"\1int *\2"),
         # void -> fmi2Status return type
         ("fmi2FreeInstance", r"\bvoid(\s+fmi2FreeInstance\()", r"fmi2Status\1"),
     ],
@@ -263,7 +275,7 @@ def test_c_host_reproduces_fmpy(host_exe, servo_lib, servo_md, servo_unzipped, s
     )
     assert r.returncode == 0, f"host exited {r.returncode}\nstdout:\n{r.stdout[-3000:]}\nstderr:\n{r.stderr}"
     lines = r.stdout.splitlines()
-    assert "symbols 34" in lines
+    assert "symbols 44" in lines
     assert "version 2.0" in lines
     assert "platform default" in lines
     assert lines[-1] == "done"
@@ -287,6 +299,17 @@ def test_c_host_reproduces_fmpy(host_exe, servo_lib, servo_md, servo_unzipped, s
         assert y == pytest.approx(yr, rel=1e-9, abs=1e-300), f"step {k}"
         assert q == pytest.approx(qr, rel=1e-9, abs=1e-300), f"step {k}"
     assert [s[1:] for s in steps] == ref, "same binary, same inputs: expected identical numbers"
+    # Model Exchange from the same C host: 1 ms of explicit Euler from the
+    # initial state at 10 mA (the static balance, without the hysteresis
+    # path the co-simulation run took from 0 mA) opens the valve the same
+    # way, to within the iron's hysteresis (the accuracy of ME itself:
+    # test_model_exchange.py)
+    (me,) = [ln.split()[1:] for ln in lines if ln.startswith("me ")]
+    y_me, q_me, enter, stop, nominal_y = float(me[0]), float(me[1]), int(me[2]), int(me[3]), float(me[4])
+    assert y_me == pytest.approx(y_ref, rel=0.2)
+    assert q_me == pytest.approx(q_ref, rel=0.2)
+    assert (enter, stop) == (0, 0)
+    assert nominal_y == 1e-4
 
 
 def test_c_host_run_is_clean_under_valgrind(host_exe, servo_lib, servo_md, servo_unzipped, servo_vr):

@@ -880,8 +880,9 @@ def test_instantiate_rejects_unknown_guid_and_model_exchange(factory, servo_md, 
     assert_error_logged(log, "g", "00000000-0000-0000-0000-000000000000")
 
     log.clear()
-    assert inst(b"me", 0, guid, uri, cb, 0, 0) is None  # fmi2ModelExchange
-    assert log.errors("me"), f"no message for fmuType = 0; log:\n{log.dump()}"
+    me = inst(b"me", 0, guid, uri, cb, 0, 0)  # fmi2ModelExchange: served too
+    assert me, log.dump()
+    _raw(s.dll, "fmi2FreeInstance", None, [ctypes.c_void_p])(me)
 
     log.clear()
     assert inst(b"nullguid", 1, None, uri, cb, 0, 0) is None

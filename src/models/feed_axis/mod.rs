@@ -15,6 +15,7 @@ pub mod params;
 pub mod profile;
 pub mod variables;
 
+use crate::model::StateVar;
 use crate::model::{Event, Model};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
 use crate::units::G0;
@@ -32,9 +33,35 @@ pub use variables::{FA, VARIABLES};
 pub const N: usize = 4;
 pub type State = SVector<f64, N>;
 
-/// Scale of each state for the absolute tolerance (abs_tol = rel_tol × scale):
-/// x [m], v [m/s], p_A, p_B [Pa].
-const STATE_SCALE: [f64; N] = [1e-3, 1e-3, 1e5, 1e5];
+/// The state vector, as Model Exchange exposes it; `nominal` is the scale of
+/// each state for the absolute tolerance (abs_tol = rel_tol × nominal).
+pub const STATES: [StateVar; N] = [
+    StateVar {
+        name: "state.x",
+        description: "Table position x from the A-end",
+        unit: "m",
+        nominal: 1e-3,
+    },
+    StateVar {
+        name: "state.v",
+        description: "Table velocity dx/dt",
+        unit: "m/s",
+        nominal: 1e-3,
+    },
+    StateVar {
+        name: "state.p_A",
+        description: "Chamber A pressure",
+        unit: "Pa",
+        nominal: 1e5,
+    },
+    StateVar {
+        name: "state.p_B",
+        description: "Chamber B pressure",
+        unit: "Pa",
+        nominal: 1e5,
+    },
+];
+const STATE_SCALE: [f64; N] = crate::model::nominals(&STATES);
 
 /// The table counts as off an end stop once it is this far inside the stroke
 /// (hysteresis against event chatter) [m].
@@ -227,6 +254,33 @@ impl Model for FeedAxis {
             flags: EventFlags::default(),
             cmd_prev: None,
         })
+    }
+
+    const STATES: &'static [StateVar] = &STATES;
+
+    fn continuous_states(&self) -> Vec<f64> {
+        self.x.to_vec()
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.x.copy_from_slice(x);
+    }
+
+    fn derivatives(&self, store: &Store, t: f64) -> Vec<f64> {
+        let mut u = Inputs::from_store(store);
+        u.f_cut = self.params.cut_force(u.f_cut, t);
+        let ode = AxisOde { p: &self.params, u };
+        ode.rhs(t, &self.state()).as_slice().to_vec()
+    }
+
+    /// The built-in cut switches at t_cut_step: a time event.
+    fn next_time_event(&self, _store: &Store, t: f64) -> Option<f64> {
+        let p = &self.params;
+        (p.f_cut_step != 0.0 && t < p.t_cut_step).then_some(p.t_cut_step)
+    }
+
+    fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>) {
+        self.report_events(store, t, events);
     }
 
     fn do_step(

@@ -11,6 +11,7 @@ pub mod pad;
 pub mod params;
 pub mod variables;
 
+use crate::model::StateVar;
 use crate::model::{Event, Model};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
 use crate::variables::Store;
@@ -23,8 +24,54 @@ use variables::{H_CONTACT, P_VACUUM};
 pub const N: usize = 7;
 type State = SVector<f64, N>;
 
-/// Scale of each state for the absolute tolerance.
-const STATE_SCALE: [f64; N] = [1e-5, 1e-3, 1e-4, 1e-3, 1e5, 1e5, 1e5];
+/// The state vector, as Model Exchange exposes it; `nominal` is the scale of
+/// each state for the absolute tolerance.
+pub const STATES: [StateVar; N] = [
+    StateVar {
+        name: "state.h",
+        description: "Table height h from the operating point",
+        unit: "m",
+        nominal: 1e-5,
+    },
+    StateVar {
+        name: "state.v_table",
+        description: "Table velocity dh/dt",
+        unit: "m/s",
+        nominal: 1e-3,
+    },
+    StateVar {
+        name: "state.y",
+        description: "Detector spool displacement y",
+        unit: "m",
+        nominal: 1e-4,
+    },
+    StateVar {
+        name: "state.v_spool",
+        description: "Spool velocity dy/dt",
+        unit: "m/s",
+        nominal: 1e-3,
+    },
+    StateVar {
+        name: "state.P_2",
+        description: "Detector chamber pressure P2 (a state only when compressible; else constant)",
+        unit: "Pa",
+        nominal: 1e5,
+    },
+    StateVar {
+        name: "state.P_2b",
+        description:
+            "Detector chamber pressure P2' (a state only when compressible; else constant)",
+        unit: "Pa",
+        nominal: 1e5,
+    },
+    StateVar {
+        name: "state.P_3",
+        description: "Pocket pressure P3 (a state only when compressible; else constant)",
+        unit: "Pa",
+        nominal: 1e5,
+    },
+];
+const STATE_SCALE: [f64; N] = crate::model::nominals(&STATES);
 
 /// Inputs held over a communication step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -274,6 +321,30 @@ impl Model for HydrostaticGuide {
                 &coefficients::OperatingPoint::model(&params),
             ),
         })
+    }
+
+    const STATES: &'static [StateVar] = &STATES;
+
+    fn continuous_states(&self) -> Vec<f64> {
+        self.x.to_vec()
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.x.copy_from_slice(x);
+    }
+
+    fn derivatives(&self, store: &Store, t: f64) -> Vec<f64> {
+        // inputs as set at t (no ramp: the host's solver interpolates)
+        let mut u = Inputs::from_store(store);
+        u.t0 = t;
+        let ode = GuideOde { p: &self.params, u };
+        ode.rhs(t, &self.state()).as_slice().to_vec()
+    }
+
+    fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>) {
+        let mut u = Inputs::from_store(store);
+        u.t0 = t;
+        self.report_events(&u, t, events);
     }
 
     fn do_step(

@@ -13,6 +13,7 @@ pub mod torque_motor;
 pub mod variables;
 
 use crate::hydraulics::floored_rate;
+use crate::model::StateVar;
 use crate::model::{Event, Model};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
 use crate::units::P_VACUUM;
@@ -26,8 +27,54 @@ pub use variables::{V, VARIABLES};
 pub const N: usize = 7;
 type State = SVector<f64, N>;
 
-/// Scale of each state for the absolute tolerance (abs_tol = rel_tol × scale).
-const STATE_SCALE: [f64; N] = [1e-3, 1.0, 1e-4, 1e-2, 1e-2, 1e6, 1e6];
+/// The state vector, as Model Exchange exposes it; `nominal` is the scale of
+/// each state for the absolute tolerance (abs_tol = rel_tol × nominal).
+pub const STATES: [StateVar; N] = [
+    StateVar {
+        name: "state.theta",
+        description: "Armature/flapper rotation angle θ (x_flapper = l_f θ)",
+        unit: "rad",
+        nominal: 1e-3,
+    },
+    StateVar {
+        name: "state.omega",
+        description: "Armature angular velocity dθ/dt",
+        unit: "rad/s",
+        nominal: 1.0,
+    },
+    StateVar {
+        name: "state.y",
+        description: "Spool displacement y",
+        unit: "m",
+        nominal: 1e-4,
+    },
+    StateVar {
+        name: "state.v",
+        description: "Spool velocity dy/dt",
+        unit: "m/s",
+        nominal: 1e-2,
+    },
+    StateVar {
+        name: "state.i_m",
+        description: "Magnetising current after the iron's hysteresis",
+        unit: "A",
+        nominal: 1e-2,
+    },
+    StateVar {
+        name: "state.p_0",
+        description: "Left nozzle chamber pressure (a state only when compressible; else constant)",
+        unit: "Pa",
+        nominal: 1e6,
+    },
+    StateVar {
+        name: "state.p_0r",
+        description:
+            "Right nozzle chamber pressure (a state only when compressible; else constant)",
+        unit: "Pa",
+        nominal: 1e6,
+    },
+];
+const STATE_SCALE: [f64; N] = crate::model::nominals(&STATES);
 
 /// Inputs held constant over a communication step (dither is added inside).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -192,6 +239,29 @@ impl Model for ServoValve {
             flags: EventFlags::default(),
             theory: linear_theory(&params, u.ps),
         })
+    }
+
+    const STATES: &'static [StateVar] = &STATES;
+
+    fn continuous_states(&self) -> Vec<f64> {
+        self.x.to_vec()
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.x.copy_from_slice(x);
+    }
+
+    fn derivatives(&self, store: &Store, t: f64) -> Vec<f64> {
+        let ode = ValveOde {
+            p: &self.params,
+            u: Inputs::from_store(store),
+            t0: self.t0,
+        };
+        ode.rhs(t, &self.state()).as_slice().to_vec()
+    }
+
+    fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>) {
+        self.report_events(&Inputs::from_store(store), t, events);
     }
 
     fn do_step(

@@ -1,0 +1,217 @@
+//! The Model Exchange functions (FMI 2.0 §3.2): the host integrates the
+//! model's continuous states with its own solver, through the same
+//! right-hand side the co-simulation solver uses.
+
+use super::call::{call, ok, slice, slice_mut};
+use super::types::*;
+use crate::simulation::CallError;
+use libc::size_t;
+
+/// Write `values` to the host's array of `n` elements.
+///
+/// # Safety
+/// `out` points to `n` writable elements (NULL allowed with 0).
+unsafe fn write_out(
+    out: *mut fmi2Real,
+    n: size_t,
+    what: &str,
+    values: &[f64],
+) -> Result<fmi2Status, CallError> {
+    // SAFETY: `n` writable elements by the caller's contract
+    let o = unsafe { slice_mut(out, n, what) }?;
+    o.copy_from_slice(values);
+    Ok(FMI2_OK)
+}
+
+/// # Safety
+/// Any `c` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2EnterEventMode", String::new, |inst| {
+        ok(inst.slave.enter_event_mode())
+    })
+}
+
+/// # Safety
+/// `fmi2eventInfo` is NULL (refused) or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    fmi2eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    call(c, "fmi2NewDiscreteStates", String::new, |inst| {
+        if fmi2eventInfo.is_null() {
+            return Err(CallError::new("fmi2NewDiscreteStates: eventInfo is NULL"));
+        }
+        let e = inst.slave.new_discrete_states()?;
+        let info = fmi2EventInfo {
+            newDiscreteStatesNeeded: FMI2_FALSE,
+            terminateSimulation: FMI2_FALSE,
+            nominalsOfContinuousStatesChanged: FMI2_FALSE,
+            valuesOfContinuousStatesChanged: FMI2_FALSE,
+            nextEventTimeDefined: if e.next_event_time.is_some() {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            },
+            nextEventTime: e.next_event_time.unwrap_or(0.0),
+        };
+        // SAFETY: non-NULL and writable by the caller's contract
+        unsafe { *fmi2eventInfo = info };
+        Ok(FMI2_OK)
+    })
+}
+
+/// # Safety
+/// Any `c` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2EnterContinuousTimeMode", String::new, |inst| {
+        ok(inst.slave.enter_continuous_time_mode())
+    })
+}
+
+/// # Safety
+/// The two flags are NULL (refused) or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    call(c, "fmi2CompletedIntegratorStep", String::new, |inst| {
+        if enterEventMode.is_null() || terminateSimulation.is_null() {
+            return Err(CallError::new(
+                "fmi2CompletedIntegratorStep: enterEventMode or terminateSimulation is NULL",
+            ));
+        }
+        let events = inst.slave.completed_integrator_step()?;
+        inst.events(&events);
+        if let Some(r) = inst.recorder.as_mut() {
+            let t = inst.slave.time();
+            for e in &events {
+                r.event(t, e.message.clone());
+            }
+        }
+        // SAFETY: both non-NULL and writable by the caller's contract
+        unsafe {
+            *enterEventMode = FMI2_FALSE;
+            *terminateSimulation = FMI2_FALSE;
+        }
+        Ok(FMI2_OK)
+    })
+}
+
+/// # Safety
+/// Any `c` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetTime",
+        || format!("{time}"),
+        |inst| ok(inst.slave.set_time(time)),
+    )
+}
+
+/// # Safety
+/// `x` points to `nx` values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: size_t,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetContinuousStates",
+        || format!("nx = {nx}"),
+        |inst| {
+            // SAFETY: `nx` values by the caller's contract
+            let xs = unsafe { slice(x, nx, "x") }?;
+            ok(inst.slave.set_continuous_states(xs))
+        },
+    )
+}
+
+/// # Safety
+/// `derivatives` points to `nx` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: size_t,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetDerivatives",
+        || format!("nx = {nx}"),
+        |inst| {
+            let d = inst.slave.get_derivatives(nx)?;
+            // SAFETY: `nx` writable values by the caller's contract
+            unsafe { write_out(derivatives, nx, "derivatives", &d) }
+        },
+    )
+}
+
+/// # Safety
+/// `eventIndicators` points to `ni` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    eventIndicators: *mut fmi2Real,
+    ni: size_t,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetEventIndicators",
+        || format!("ni = {ni}"),
+        |inst| {
+            let z = inst.slave.get_event_indicators(ni)?;
+            // SAFETY: `ni` writable values by the caller's contract
+            unsafe { write_out(eventIndicators, ni, "eventIndicators", &z) }
+        },
+    )
+}
+
+/// # Safety
+/// `x` points to `nx` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: size_t,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetContinuousStates",
+        || format!("nx = {nx}"),
+        |inst| {
+            let s = inst.slave.get_continuous_states(nx)?;
+            // SAFETY: `nx` writable values by the caller's contract
+            unsafe { write_out(x, nx, "x", &s) }
+        },
+    )
+}
+
+/// # Safety
+/// `x_nominal` points to `nx` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: size_t,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetNominalsOfContinuousStates",
+        || format!("nx = {nx}"),
+        |inst| {
+            let n = inst.slave.get_nominals(nx)?;
+            // SAFETY: `nx` writable values by the caller's contract
+            unsafe { write_out(x_nominal, nx, "x_nominal", &n) }
+        },
+    )
+}
