@@ -1,4 +1,4 @@
-//! hydroservo: FMI 2.0 co-simulation FMUs of two classic machine-tool
+//! hydroservo: FMI 2.0 FMUs (co-simulation and Model Exchange) of two classic machine-tool
 //! hydraulic systems.
 //!
 //! - [`models::servo_valve`]: Oshima & Kanai (1958), the hydraulically

@@ -136,6 +136,15 @@ pub trait Model: Sized + Clone + Serialize + DeserializeOwned + Send + 'static {
         None
     }
 
+    /// Model Exchange event indicators: functions of the state whose sign
+    /// changes where a law of the model switches (contact, stop,
+    /// cavitation clamp), so the host's integrator stops there instead of
+    /// stepping over the kink. Names for the documentation.
+    const EVENT_INDICATORS: &'static [&'static str];
+
+    /// The event indicators at `t` (as many as [`Model::EVENT_INDICATORS`]).
+    fn event_indicators(&self, store: &Store, t: f64) -> Vec<f64>;
+
     /// After an accepted step of the host's integrator (Model Exchange) at
     /// `t`: the physical events since the last one, as `do_step` reports them.
     fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>);

@@ -80,11 +80,12 @@ pub fn model_description<M: Model>() -> String {
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{name}" guid="{guid}" description="{desc}" author="hydroservo" version="{ver}" generationTool="hydroservo {ver}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{name}" guid="{guid}" description="{desc}" author="hydroservo" version="{ver}" generationTool="hydroservo {ver}" variableNamingConvention="flat" numberOfEventIndicators="{nz}">"#,
         name = M::NAME,
         guid = Simulation::<M>::token(),
         desc = xml_escape(M::DESCRIPTION),
         ver = env!("CARGO_PKG_VERSION"),
+        nz = M::EVENT_INDICATORS.len(),
     );
     // the schema's order: ModelExchange before CoSimulation
     let _ = writeln!(

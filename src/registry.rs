@@ -201,6 +201,8 @@ pub struct ModelEntry {
     pub interpolated_inputs: &'static [u32],
     /// The continuous states (Model Exchange).
     pub states: &'static [crate::model::StateVar],
+    /// The event indicators (Model Exchange), described.
+    pub event_indicators: &'static [&'static str],
 }
 
 fn entry<M: Model>() -> ModelEntry {
@@ -215,6 +217,7 @@ fn entry<M: Model>() -> ModelEntry {
         variables: M::VARIABLES,
         interpolated_inputs: M::INTERPOLATED_INPUTS,
         states: M::STATES,
+        event_indicators: M::EVENT_INDICATORS,
     }
 }
 

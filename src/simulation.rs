@@ -687,17 +687,24 @@ impl<M: Model> Simulation<M> {
         Ok(d)
     }
 
-    /// fmi2GetEventIndicators: the model's switches are regularised or
-    /// handled inside its equations (docs/model_exchange.md): none.
+    /// fmi2GetEventIndicators: one per switch of the model's laws.
     pub fn get_event_indicators(&self, n: usize) -> CallResult<Vec<f64>> {
         let f = "fmi2GetEventIndicators";
         self.me_read(f, n, "event indicators")?;
-        if n != 0 {
+        let k = M::EVENT_INDICATORS.len();
+        if n != k {
             return Err(CallError::new(format!(
-                "{f}: ni = {n}, the model has 0 event indicators"
+                "{f}: ni = {n}, the model has {k} event indicators"
             )));
         }
-        Ok(Vec::new())
+        if self.phase == Phase::InitializationMode && self.model.is_none() {
+            return M::initialize(&self.store, self.start_time)
+                .map(|m| m.event_indicators(&self.store, self.start_time))
+                .map_err(|e| CallError::new(format!("{f}: {e}")));
+        }
+        Ok(self
+            .model_or_err(f)?
+            .event_indicators(&self.store, self.time))
     }
 
     pub fn get_nominals(&self, n: usize) -> CallResult<Vec<f64>> {

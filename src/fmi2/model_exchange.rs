@@ -94,6 +94,8 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
             for e in &events {
                 r.event(t, e.message.clone());
             }
+            // one row per accepted step of the host's integrator
+            inst.record_step(None);
         }
         // SAFETY: both non-NULL and writable by the caller's contract
         unsafe {

@@ -251,7 +251,10 @@ fn invoke(fname: &str, c: fmi2Component, model: &str, spare_state: fmi2FMUstate)
                     .unwrap_or_else(|_| vec![1e-9; nx]);
                 fmi2SetContinuousStates(c, x.as_ptr(), nx)
             }
-            "fmi2GetEventIndicators" => fmi2GetEventIndicators(c, states.as_mut_ptr(), 0),
+            "fmi2GetEventIndicators" => {
+                let mut z = vec![0.0; entry.event_indicators.len()];
+                fmi2GetEventIndicators(c, z.as_mut_ptr(), z.len())
+            }
             "fmi2GetContinuousStates" => fmi2GetContinuousStates(c, states.as_mut_ptr(), nx),
             "fmi2GetDerivatives" => fmi2GetDerivatives(c, states.as_mut_ptr(), nx),
             "fmi2GetNominalsOfContinuousStates" => {
@@ -457,6 +460,44 @@ fn a_failed_step_leaves_an_error_state_that_a_state_restore_or_a_reset_recovers(
             assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);
             assert_eq!(fmi2DoStep(c, 0.0, h, FMI2_TRUE), FMI2_OK);
             assert_eq!(fmi2FreeFMUstate(c, &mut good), FMI2_OK);
+            fmi2FreeInstance(c);
+        }
+    }
+}
+
+#[test]
+fn event_indicators_change_sign_where_the_laws_switch() {
+    // each model: a state in contact / at a stop gives a negative indicator
+    for entry in registry::models() {
+        let model = entry.name;
+        let c = instance_of(model, Kind::ModelExchange, Phase::ContinuousTimeMode);
+        let nz = entry.event_indicators.len();
+        let nx = entry.states.len();
+        let mut z = vec![0.0; nz];
+        let mut x = vec![0.0; nx];
+        // SAFETY: c is live; arrays of the lengths passed
+        unsafe {
+            assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), nz), FMI2_OK);
+            assert!(
+                z.iter().all(|v| *v > 0.0),
+                "{model}: at the operating point nothing is in contact: {z:?}"
+            );
+            assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), nx), FMI2_OK);
+            // push the first position-like state far positive: a stop or contact is reached
+            let (k, far) = match model {
+                "ServoValve" => (2, 1.0),       // spool y = 1 m: beyond its stop
+                "HydrostaticGuide" => (0, 1.0), // table h = 1 m: beyond its lift stop
+                _ => (0, 10.0),                 // table x = 10 m: beyond the stroke
+            };
+            x[k] = far;
+            assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), nx), FMI2_OK);
+            assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), nz), FMI2_OK);
+            assert_eq!(z.iter().filter(|v| **v < 0.0).count(), 1, "{model}: {z:?}");
+            // wrong ni is refused, naming the count
+            assert_eq!(
+                fmi2GetEventIndicators(c, z.as_mut_ptr(), nz + 1),
+                FMI2_ERROR
+            );
             fmi2FreeInstance(c);
         }
     }

@@ -341,10 +341,11 @@ int main(int argc, char **argv)
     freeInstance(c);
 
     /* Model Exchange: explicit Euler over 1 ms from the steady state at
-     * i_diff = 10 mA (the valve has 7 continuous states) */
+     * i_diff = 10 mA (the valve has 7 continuous states, 6 event indicators) */
     {
-        enum { NX = 7 };
-        fmi2Real x[NX], dx[NX], nominal[NX], tm = 0.0;
+        enum { NX = 7, NZ = 6 };
+        fmi2Real x[NX], dx[NX], nominal[NX], z[NZ], tm = 0.0;
+        int engaged = 0;
         fmi2EventInfo info;
         fmi2Boolean enter = fmi2True, stop = fmi2True;
         int j, s;
@@ -360,7 +361,9 @@ int main(int argc, char **argv)
         CHECK(newDiscreteStates(c, &info));
         CHECK(enterContinuousTimeMode(c));
         CHECK(getNominals(c, nominal, NX));
-        CHECK(getEventIndicators(c, NULL, 0));
+        CHECK(getEventIndicators(c, z, NZ));
+        for (j = 0; j < NZ; j++)
+            engaged += z[j] < 0.0;
         for (s = 0; s < 1000; s++) {
             CHECK(getContinuousStates(c, x, NX));
             CHECK(getDerivatives(c, dx, NX));
@@ -373,7 +376,7 @@ int main(int argc, char **argv)
         }
         CHECK(enterEventMode(c));
         CHECK(getReal(c, vr_out, 2, out));
-        printf("me %.17g %.17g %d %d %g\n", out[0], out[1], (int)enter, (int)stop, nominal[2]);
+        printf("me %.17g %.17g %d %d %g %d\n", out[0], out[1], (int)enter, (int)stop, nominal[2], engaged);
         CHECK(terminate(c));
         freeInstance(c);
     }

@@ -310,6 +310,7 @@ def test_c_host_reproduces_fmpy(host_exe, servo_lib, servo_md, servo_unzipped, s
     assert q_me == pytest.approx(q_ref, rel=0.2)
     assert (enter, stop) == (0, 0)
     assert nominal_y == 1e-4
+    assert int(me[5]) == 0, "at 10 mA no stop or contact is engaged"
 
 
 def test_c_host_run_is_clean_under_valgrind(host_exe, servo_lib, servo_md, servo_unzipped, servo_vr):

@@ -69,3 +69,20 @@ def test_cvode_on_model_exchange_reproduces_co_simulation(case):
         got = np.interp(t[keep], me["time"], me[name])
         err = np.max(np.abs(got - cs[name][keep])) / span
         assert err < REL, f"{case}: {name} differs by {err:.2e} of its range"
+
+
+def test_a_model_exchange_run_records_like_co_simulation(tmp_path):
+    """The Rerun layer records an ME instance too: a row per completed
+    integrator step, and the recording is valid."""
+    from recording_util import read, series, verify
+
+    rrd = tmp_path / "me.rrd"
+    model, stop, inp, start, _, _ = CASES["valve-step"]
+    simulate_fmu(str(FMU_DIR / f"{model}.fmu"), fmi_type="ModelExchange", solver="CVode",
+                 relative_tolerance=1e-8, stop_time=stop, output_interval=1e-3, input=inp,
+                 start_values={**start, "rerun_recording": str(rrd)})
+    rc, out = verify(rrd)
+    assert rc == 0, out
+    t, y = series(read(rrd), "/valve/spool/y")
+    assert len(t) > 20 and t[-1] == pytest.approx(stop, abs=2e-3)
+    assert max(y) > 5e-5, "the 10 mA step opens the spool in the recording too"

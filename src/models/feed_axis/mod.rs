@@ -283,6 +283,23 @@ impl Model for FeedAxis {
         self.report_events(store, t, events);
     }
 
+    const EVENT_INDICATORS: &'static [&'static str] = &[
+        "x (table on the A-end stop below 0)",
+        "stroke - x (table on the B-end stop below 0)",
+        "p_A - p_vacuum (chamber A cavitating below 0)",
+        "p_B - p_vacuum (chamber B cavitating below 0)",
+    ];
+
+    fn event_indicators(&self, _store: &Store, _t: f64) -> Vec<f64> {
+        let x = &self.x;
+        vec![
+            x[0],
+            self.params.stroke - x[0],
+            x[2] - P_VACUUM,
+            x[3] - P_VACUUM,
+        ]
+    }
+
     fn do_step(
         &mut self,
         store: &Store,

@@ -347,6 +347,33 @@ impl Model for HydrostaticGuide {
         self.report_events(&u, t, events);
     }
 
+    const EVENT_INDICATORS: &'static [&'static str] = &[
+        "H - H_contact (table touching down on the guide below 0)",
+        "lift_stop - H (table at its lift stop below 0)",
+        "y_stop - y (detector spool at its +stop below 0)",
+        "y_stop + y (detector spool at its -stop below 0)",
+        "P2 - p_vacuum (compressible only)",
+        "P2' - p_vacuum (compressible only)",
+        "P3 - p_vacuum (compressible only)",
+    ];
+
+    fn event_indicators(&self, store: &Store, t: f64) -> Vec<f64> {
+        let p = &self.params;
+        let x = &self.x;
+        let mut u = Inputs::from_store(store);
+        u.t0 = t;
+        let hf = film(p, &u, x[0], t);
+        vec![
+            hf - H_CONTACT,
+            p.lift_stop - hf,
+            p.y_stop - x[2],
+            p.y_stop + x[2],
+            x[4] - P_VACUUM,
+            x[5] - P_VACUUM,
+            x[6] - P_VACUUM,
+        ]
+    }
+
     fn do_step(
         &mut self,
         store: &Store,

@@ -264,6 +264,29 @@ impl Model for ServoValve {
         self.report_events(&Inputs::from_store(store), t, events);
     }
 
+    const EVENT_INDICATORS: &'static [&'static str] = &[
+        "y_stop - y (spool at its +stop below 0)",
+        "y_stop + y (spool at its -stop below 0)",
+        "X - x_flapper (flapper on the right nozzle below 0)",
+        "X + x_flapper (flapper on the left nozzle below 0)",
+        "p_0 - p_vacuum (left nozzle chamber cavitating below 0; compressible only)",
+        "p_0r - p_vacuum (right nozzle chamber cavitating below 0; compressible only)",
+    ];
+
+    fn event_indicators(&self, _store: &Store, _t: f64) -> Vec<f64> {
+        let p = &self.params;
+        let x = &self.x;
+        let xf = p.lf * x[0];
+        vec![
+            p.y_stop - x[2],
+            p.y_stop + x[2],
+            p.x0 - xf,
+            p.x0 + xf,
+            x[5] - P_VACUUM,
+            x[6] - P_VACUUM,
+        ]
+    }
+
     fn do_step(
         &mut self,
         store: &Store,
