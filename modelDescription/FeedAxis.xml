@@ -347,10 +347,10 @@
       <Unknown index="54" dependencies="55 56 57 58" dependenciesKind="dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
+      <Unknown index="59" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="60" dependencies="4 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="2 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="3 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="41"/>

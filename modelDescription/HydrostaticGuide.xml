@@ -434,13 +434,13 @@
       <Unknown index="70" dependencies="1 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
+      <Unknown index="78" dependencies="72" dependenciesKind="dependent"/>
+      <Unknown index="79" dependencies="2 3 5 6 71 72 73 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="74" dependenciesKind="dependent"/>
+      <Unknown index="81" dependencies="1 4 5 71 73 74 75 76" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="1 4 5 71 74 75 76" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="5 74 75 76" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="2 5 6 71 72 73 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="47"/>

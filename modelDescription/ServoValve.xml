@@ -427,13 +427,13 @@
       <Unknown index="64" dependencies="2 3 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
+      <Unknown index="72" dependencies="66" dependenciesKind="dependent"/>
+      <Unknown index="73" dependencies="65 66 69" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="74" dependencies="68" dependenciesKind="dependent"/>
+      <Unknown index="75" dependencies="2 3 65 67 68 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="1 69" dependenciesKind="dependent dependent"/>
+      <Unknown index="77" dependencies="2 3 65 67 68 70" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="2 3 65 67 68 71" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="46"/>

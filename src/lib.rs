@@ -22,6 +22,7 @@ pub mod fmi2;
 pub mod hydraulics;
 pub mod model;
 pub mod model_description;
+pub mod model_description3;
 pub mod models;
 pub mod recording;
 pub mod registry;

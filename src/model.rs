@@ -51,6 +51,10 @@ pub struct StateVar {
     /// Typical magnitude: the solver's absolute-tolerance scale, and the
     /// nominal value of fmi2GetNominalsOfContinuousStates.
     pub nominal: f64,
+    /// What the state's derivative depends on: names of states (as in
+    /// this table) and of inputs (as in the variable table), over every
+    /// parameter setting — `<Derivatives>` in the modelDescription.
+    pub depends_on: &'static [&'static str],
 }
 
 /// The nominals of a state table, as the solver's scale array.

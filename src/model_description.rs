@@ -260,10 +260,29 @@ pub fn model_description<M: Model>() -> String {
         );
     }
     let _ = writeln!(x, "    </Outputs>");
-    // the derivatives depend on states and inputs: no dependencies listed = all of them
+    // the derivatives: their states and inputs, from the state table
     let _ = writeln!(x, "    <Derivatives>");
-    for j in 0..k {
-        let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, n + k + j + 1);
+    for (j, st) in M::STATES.iter().enumerate() {
+        let mut deps: Vec<usize> = st
+            .depends_on
+            .iter()
+            .filter_map(|d| {
+                M::STATES
+                    .iter()
+                    .position(|s| s.name == *d)
+                    .map(|i| n + i + 1)
+                    .or_else(|| index_of(table, d))
+            })
+            .collect();
+        deps.sort_unstable();
+        let list: Vec<String> = deps.iter().map(|i| i.to_string()).collect();
+        let _ = writeln!(
+            x,
+            r#"      <Unknown index="{}" dependencies="{}" dependenciesKind="{}"/>"#,
+            n + k + j + 1,
+            list.join(" "),
+            vec!["dependent"; list.len()].join(" ")
+        );
     }
     let _ = writeln!(x, "    </Derivatives>");
     let _ = writeln!(x, "    <InitialUnknowns>");

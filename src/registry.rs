@@ -193,6 +193,8 @@ pub struct ModelEntry {
     pub token: fn() -> String,
     pub make: fn(Kind) -> Box<dyn Slave>,
     pub model_description: fn() -> String,
+    /// The FMI 3.0 modelDescription.xml (same tables).
+    pub model_description_fmi3: fn() -> String,
     pub doc_html: &'static str,
     pub doc_generated: fn() -> String,
     pub description: &'static str,
@@ -211,6 +213,7 @@ fn entry<M: Model>() -> ModelEntry {
         token: Simulation::<M>::token,
         make: |kind| Box::new(Simulation::<M>::new_kind(kind)),
         model_description: model_description::<M>,
+        model_description_fmi3: crate::model_description3::model_description_fmi3::<M>,
         doc_html: M::DOC_HTML,
         doc_generated: M::doc_generated,
         description: M::DESCRIPTION,

@@ -25,6 +25,24 @@ fn checked_in_xml_matches_the_generated_one() {
 }
 
 #[test]
+fn checked_in_fmi3_xml_matches_the_generated_one() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    for m in models() {
+        let path = root
+            .join("modelDescription")
+            .join("fmi3")
+            .join(format!("{}.xml", m.name));
+        let checked_in =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(
+            checked_in == (m.model_description_fmi3)(),
+            "{} drifted from the tables: run `cargo run --release -p fmu -- --write-xml` and review the diff",
+            path.display()
+        );
+    }
+}
+
+#[test]
 fn tables_are_consistent() {
     for m in models() {
         let t = m.variables;

@@ -143,6 +143,11 @@ pub fn package_all(write_xml: bool) -> Result<Vec<PathBuf>, String> {
                 .join(format!("{}.xml", entry.name));
             std::fs::write(&xml, (entry.model_description)()).map_err(|e| e.to_string())?;
             println!("wrote {}", xml.display());
+            let dir3 = root.join("modelDescription").join("fmi3");
+            std::fs::create_dir_all(&dir3).map_err(|e| format!("{}: {e}", dir3.display()))?;
+            let xml3 = dir3.join(format!("{}.xml", entry.name));
+            std::fs::write(&xml3, (entry.model_description_fmi3)()).map_err(|e| e.to_string())?;
+            println!("wrote {}", xml3.display());
         }
         written.push(fmu);
     }

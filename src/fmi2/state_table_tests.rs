@@ -502,3 +502,113 @@ fn event_indicators_change_sign_where_the_laws_switch() {
         }
     }
 }
+
+/// A deterministic pseudo-random sequence in [-1, 1) (xorshift).
+fn noise(seed: &mut u64) -> f64 {
+    *seed ^= *seed << 13;
+    *seed ^= *seed >> 7;
+    *seed ^= *seed << 17;
+    (*seed >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+#[test]
+fn derivatives_depend_on_nothing_their_declared_dependencies_leave_out() {
+    // every state and input is perturbed at points around the operating
+    // point, for each parameter setting that changes the equations; a
+    // derivative that moves must list what moved it (<Derivatives>)
+    let settings: &[(&str, &[(&str, bool)])] = &[
+        ("ServoValve", &[("compressible", false)]),
+        ("ServoValve", &[("compressible", true)]),
+        (
+            "HydrostaticGuide",
+            &[("compressible", false), ("closed_loop", true)],
+        ),
+        (
+            "HydrostaticGuide",
+            &[("compressible", true), ("closed_loop", true)],
+        ),
+        (
+            "HydrostaticGuide",
+            &[("compressible", false), ("closed_loop", false)],
+        ),
+        ("FeedAxis", &[]),
+    ];
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    for (model, bools) in settings {
+        let entry = registry::models()
+            .into_iter()
+            .find(|m| m.name == *model)
+            .expect("model");
+        let var = |name: &str| {
+            entry
+                .variables
+                .iter()
+                .find(|v| v.name == name)
+                .expect("variable")
+        };
+        let inputs: Vec<&crate::variables::Var> = entry
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .collect();
+        let nx = entry.states.len();
+        for _point in 0..4 {
+            let c = super::local::instantiate_me(model, "deps").expect("instantiate");
+            // SAFETY: c is live until freed below; arrays of the lengths passed
+            unsafe {
+                assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
+                for (name, value) in bools.iter() {
+                    let b = i32::from(*value);
+                    assert_eq!(fmi2SetBoolean(c, &var(name).vr, 1, &b), FMI2_OK);
+                }
+                assert_eq!(fmi2EnterInitializationMode(c), FMI2_OK);
+                assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);
+                assert_eq!(fmi2EnterContinuousTimeMode(c), FMI2_OK);
+                let mut x = vec![0.0; nx];
+                assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), nx), FMI2_OK);
+                // a point near the operating point (every velocity non-zero)
+                for (xi, st) in x.iter_mut().zip(entry.states) {
+                    *xi += 0.05 * st.nominal * noise(&mut seed);
+                }
+                let derivs = |x: &[f64]| {
+                    let mut d = vec![0.0; nx];
+                    assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), nx), FMI2_OK);
+                    assert_eq!(fmi2GetDerivatives(c, d.as_mut_ptr(), nx), FMI2_OK);
+                    d
+                };
+                let base = derivs(&x);
+                let check = |known: &str, d: &[f64]| {
+                    for (j, st) in entry.states.iter().enumerate() {
+                        if d[j] != base[j] {
+                            assert!(
+                                st.depends_on.contains(&known),
+                                "{model} {bools:?}: der({}) changes with {known}, which it does not list",
+                                st.name
+                            );
+                        }
+                    }
+                };
+                for (k, st) in entry.states.iter().enumerate() {
+                    let mut xp = x.clone();
+                    xp[k] += 1e-3 * st.nominal;
+                    let d = derivs(&xp);
+                    check(st.name, &d);
+                }
+                derivs(&x);
+                for v in &inputs {
+                    let mut u = 0.0;
+                    assert_eq!(fmi2GetReal(c, &v.vr, 1, &mut u), FMI2_OK);
+                    let du = 1e-3 * u.abs().max(v.max.map_or(1.0, |m| m.abs() * 1e-2)).max(1e-6);
+                    if fmi2SetReal(c, &v.vr, 1, &(u + du)) != FMI2_OK {
+                        continue; // at a bound: not perturbable upwards here
+                    }
+                    let mut d = vec![0.0; nx];
+                    assert_eq!(fmi2GetDerivatives(c, d.as_mut_ptr(), nx), FMI2_OK);
+                    check(v.name, &d);
+                    assert_eq!(fmi2SetReal(c, &v.vr, 1, &u), FMI2_OK);
+                }
+                fmi2FreeInstance(c);
+            }
+        }
+    }
+}

@@ -41,24 +41,28 @@ pub const STATES: [StateVar; N] = [
         description: "Table position x from the A-end",
         unit: "m",
         nominal: 1e-3,
+        depends_on: &["state.v"],
     },
     StateVar {
         name: "state.v",
         description: "Table velocity dx/dt",
         unit: "m/s",
         nominal: 1e-3,
+        depends_on: &["state.x", "state.v", "state.p_A", "state.p_B", "F_cut"],
     },
     StateVar {
         name: "state.p_A",
         description: "Chamber A pressure",
         unit: "Pa",
         nominal: 1e5,
+        depends_on: &["state.x", "state.v", "state.p_A", "state.p_B", "Q_A"],
     },
     StateVar {
         name: "state.p_B",
         description: "Chamber B pressure",
         unit: "Pa",
         nominal: 1e5,
+        depends_on: &["state.x", "state.v", "state.p_A", "state.p_B", "Q_B"],
     },
 ];
 const STATE_SCALE: [f64; N] = crate::model::nominals(&STATES);

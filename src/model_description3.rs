@@ -1,0 +1,309 @@
+//! The FMI 3.0 modelDescription.xml, written from the same tables as the
+//! FMI 2.0 one (`model_description.rs`): the variable table, the state
+//! table with its dependencies and the event indicators. Value references
+//! are the FMI 2.0 ones; FMI 3.0 adds the independent variable `time` and
+//! declares event indicators as variables, both after the derivatives.
+//! Checked in as `modelDescription/fmi3/<Model>.xml` (drift-tested).
+
+#![forbid(unsafe_code)]
+
+use crate::model::Model;
+use crate::model_description::{xml_escape, LOG_CATEGORIES};
+use crate::simulation::Simulation;
+use crate::units::UNITS;
+use crate::variables::{Causality, Start, Var, Variability};
+use std::fmt::Write;
+
+/// Shortest round-trip text of an f64.
+fn num(v: f64) -> String {
+    let s = format!("{v:?}");
+    s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// Value references of the variables FMI 3.0 adds after the table.
+pub struct Layout {
+    pub n_vars: u32,
+    pub n_states: u32,
+    pub n_indicators: u32,
+}
+
+impl Layout {
+    pub fn of<M: Model>() -> Self {
+        Layout {
+            n_vars: M::VARIABLES.len() as u32,
+            n_states: M::STATES.len() as u32,
+            n_indicators: M::EVENT_INDICATORS.len() as u32,
+        }
+    }
+    pub fn state(&self, k: usize) -> u32 {
+        self.n_vars + k as u32
+    }
+    pub fn derivative(&self, k: usize) -> u32 {
+        self.n_vars + self.n_states + k as u32
+    }
+    pub fn indicator(&self, k: usize) -> u32 {
+        self.n_vars + 2 * self.n_states + k as u32
+    }
+    pub fn time(&self) -> u32 {
+        self.n_vars + 2 * self.n_states + self.n_indicators
+    }
+}
+
+fn vr_of<M: Model>(name: &str) -> Option<u32> {
+    let l = Layout::of::<M>();
+    M::STATES
+        .iter()
+        .position(|s| s.name == name)
+        .map(|k| l.state(k))
+        .or_else(|| M::VARIABLES.iter().find(|v| v.name == name).map(|v| v.vr))
+}
+
+fn deps_attr(vrs: &mut Vec<u32>) -> String {
+    vrs.sort_unstable();
+    vrs.dedup();
+    let list: Vec<String> = vrs.iter().map(|v| v.to_string()).collect();
+    format!(
+        r#" dependencies="{}" dependenciesKind="{}""#,
+        list.join(" "),
+        vec!["dependent"; list.len()].join(" ")
+    )
+}
+
+fn variable(x: &mut String, v: &Var) {
+    let initial = match v.causality {
+        Causality::Parameter => r#" initial="exact""#,
+        _ => "",
+    };
+    let head = format!(
+        r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}"#,
+        xml_escape(v.name),
+        v.vr,
+        xml_escape(v.description),
+        causality(v.causality),
+        variability(v.variability),
+    );
+    match v.start {
+        Start::Real(s) => {
+            let mut attrs = String::new();
+            if !v.unit.is_empty() {
+                let _ = write!(attrs, r#" unit="{}""#, xml_escape(v.unit));
+                if !v.display_unit.is_empty() {
+                    let _ = write!(attrs, r#" displayUnit="{}""#, xml_escape(v.display_unit));
+                }
+            }
+            if let Some(m) = v.min {
+                let _ = write!(attrs, r#" min="{}""#, num(m));
+            }
+            if let Some(m) = v.max {
+                let _ = write!(attrs, r#" max="{}""#, num(m));
+            }
+            if v.has_start() {
+                let _ = write!(attrs, r#" start="{}""#, num(s));
+            }
+            let _ = writeln!(x, "    <Float64 {head}{attrs}/>");
+        }
+        Start::Bool(b) => {
+            let start = if v.has_start() {
+                format!(r#" start="{b}""#)
+            } else {
+                String::new()
+            };
+            let _ = writeln!(x, "    <Boolean {head}{start}/>");
+        }
+        Start::Str(s) => {
+            if v.has_start() {
+                let _ = writeln!(x, "    <String {head}>");
+                let _ = writeln!(x, r#"      <Start value="{}"/>"#, xml_escape(s));
+                let _ = writeln!(x, "    </String>");
+            } else {
+                let _ = writeln!(x, "    <String {head}/>");
+            }
+        }
+    }
+}
+
+/// The complete FMI 3.0 modelDescription.xml of model `M`.
+pub fn model_description_fmi3<M: Model>() -> String {
+    let table = M::VARIABLES;
+    let l = Layout::of::<M>();
+    let mut x = String::new();
+    let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        x,
+        r#"<fmiModelDescription fmiVersion="3.0" modelName="{name}" instantiationToken="{token}" description="{desc}" author="hydroservo" version="{ver}" generationTool="hydroservo {ver}" variableNamingConvention="flat">"#,
+        name = M::NAME,
+        token = Simulation::<M>::token(),
+        desc = xml_escape(M::DESCRIPTION),
+        ver = env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        x,
+        r#"  <ModelExchange modelIdentifier="{}" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>"#,
+        M::NAME
+    );
+    let _ = writeln!(
+        x,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>"#,
+        M::NAME
+    );
+    let used: Vec<_> = UNITS
+        .iter()
+        .filter(|u| {
+            table.iter().any(|v| v.unit == u.name) || M::STATES.iter().any(|s| s.unit == u.name)
+        })
+        .collect();
+    if !used.is_empty() {
+        let _ = writeln!(x, "  <UnitDefinitions>");
+        for u in used {
+            let mut base = String::new();
+            for (k, e) in [
+                ("kg", u.kg),
+                ("m", u.m),
+                ("s", u.s),
+                ("A", u.a),
+                ("rad", u.rad),
+            ] {
+                if e != 0 {
+                    let _ = write!(base, r#" {k}="{e}""#);
+                }
+            }
+            let _ = writeln!(x, r#"    <Unit name="{}">"#, xml_escape(u.name));
+            let _ = writeln!(x, "      <BaseUnit{base}/>");
+            for (dn, f) in u.display {
+                let _ = writeln!(
+                    x,
+                    r#"      <DisplayUnit name="{}" factor="{}"/>"#,
+                    xml_escape(dn),
+                    num(1.0 / f)
+                );
+            }
+            let _ = writeln!(x, "    </Unit>");
+        }
+        let _ = writeln!(x, "  </UnitDefinitions>");
+    }
+    let _ = writeln!(x, "  <LogCategories>");
+    for (n, d) in LOG_CATEGORIES {
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{n}" description="{}"/>"#,
+            xml_escape(d)
+        );
+    }
+    let _ = writeln!(x, "  </LogCategories>");
+    let _ = writeln!(
+        x,
+        r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
+        num(M::STOP_TIME),
+        num(M::STEP_SIZE)
+    );
+    let _ = writeln!(x, "  <ModelVariables>");
+    for v in table {
+        variable(&mut x, v);
+    }
+    for (k, st) in M::STATES.iter().enumerate() {
+        let unit = if st.unit.is_empty() {
+            String::new()
+        } else {
+            format!(r#" unit="{}""#, xml_escape(st.unit))
+        };
+        let _ = writeln!(
+            x,
+            r#"    <Float64 name="{}" valueReference="{}" description="{}" causality="local" variability="continuous" initial="calculated"{unit} nominal="{}"/>"#,
+            xml_escape(st.name),
+            l.state(k),
+            xml_escape(st.description),
+            num(st.nominal)
+        );
+    }
+    for (k, st) in M::STATES.iter().enumerate() {
+        let _ = writeln!(
+            x,
+            r#"    <Float64 name="der({})" valueReference="{}" description="Time derivative of {}" causality="local" variability="continuous" initial="calculated" derivative="{}"/>"#,
+            xml_escape(st.name),
+            l.derivative(k),
+            xml_escape(st.name),
+            l.state(k)
+        );
+    }
+    for (k, d) in M::EVENT_INDICATORS.iter().enumerate() {
+        let _ = writeln!(
+            x,
+            r#"    <Float64 name="event_indicator[{}]" valueReference="{}" description="{}" causality="local" variability="continuous" initial="calculated"/>"#,
+            k + 1,
+            l.indicator(k),
+            xml_escape(d)
+        );
+    }
+    let _ = writeln!(
+        x,
+        r#"    <Float64 name="time" valueReference="{}" description="Simulation time" causality="independent" variability="continuous" unit="s"/>"#,
+        l.time()
+    );
+    let _ = writeln!(x, "  </ModelVariables>");
+    let _ = writeln!(x, "  <ModelStructure>");
+    let states: Vec<u32> = (0..M::STATES.len()).map(|k| l.state(k)).collect();
+    for v in table.iter().filter(|v| v.causality == Causality::Output) {
+        let mut deps: Vec<u32> = v.depends_on.iter().filter_map(|n| vr_of::<M>(n)).collect();
+        deps.extend(&states);
+        let _ = writeln!(
+            x,
+            r#"    <Output valueReference="{}"{}/>"#,
+            v.vr,
+            deps_attr(&mut deps)
+        );
+    }
+    for (k, st) in M::STATES.iter().enumerate() {
+        let mut deps: Vec<u32> = st.depends_on.iter().filter_map(|n| vr_of::<M>(n)).collect();
+        let _ = writeln!(
+            x,
+            r#"    <ContinuousStateDerivative valueReference="{}"{}/>"#,
+            l.derivative(k),
+            deps_attr(&mut deps)
+        );
+    }
+    let initial = table
+        .iter()
+        .filter(|v| {
+            matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            )
+        })
+        .map(|v| v.vr)
+        .chain((0..M::STATES.len()).flat_map(|k| [l.state(k), l.derivative(k)]));
+    let mut initial: Vec<u32> = initial.collect();
+    initial.sort_unstable();
+    for vr in initial {
+        let _ = writeln!(x, r#"    <InitialUnknown valueReference="{vr}"/>"#);
+    }
+    for k in 0..M::EVENT_INDICATORS.len() {
+        let _ = writeln!(
+            x,
+            r#"    <EventIndicator valueReference="{}"/>"#,
+            l.indicator(k)
+        );
+    }
+    let _ = writeln!(x, "  </ModelStructure>");
+    let _ = writeln!(x, "</fmiModelDescription>");
+    x
+}
