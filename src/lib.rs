@@ -19,6 +19,7 @@
 #![deny(unsafe_code)]
 
 pub mod fmi2;
+pub mod fmi3;
 pub mod hydraulics;
 pub mod model;
 pub mod model_description;

@@ -61,6 +61,10 @@ pub trait Slave: Send {
     fn new_discrete_states(&mut self) -> CallResult<EventInfo>;
     fn enter_continuous_time_mode(&mut self) -> CallResult<()>;
     fn completed_integrator_step(&mut self) -> CallResult<Vec<Event>>;
+    fn n_event_indicators(&self) -> usize;
+    /// The event indicators now, whatever the interface (FMI 3.0 declares
+    /// them as variables); zeros before initialisation.
+    fn indicator_values(&self) -> Vec<f64>;
 }
 
 fn foreign() -> CallError {
@@ -115,6 +119,12 @@ impl<M: Model> Slave for Simulation<M> {
     }
     fn completed_integrator_step(&mut self) -> CallResult<Vec<Event>> {
         Simulation::completed_integrator_step(self)
+    }
+    fn n_event_indicators(&self) -> usize {
+        M::EVENT_INDICATORS.len()
+    }
+    fn indicator_values(&self) -> Vec<f64> {
+        Simulation::indicator_values(self)
     }
     fn time(&self) -> f64 {
         Simulation::time(self)

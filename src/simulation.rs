@@ -707,6 +707,14 @@ impl<M: Model> Simulation<M> {
             .event_indicators(&self.store, self.time))
     }
 
+    /// The event indicators at the current time (zeros before initialisation).
+    pub fn indicator_values(&self) -> Vec<f64> {
+        match &self.model {
+            Some(m) => m.event_indicators(&self.store, self.time),
+            None => vec![0.0; M::EVENT_INDICATORS.len()],
+        }
+    }
+
     pub fn get_nominals(&self, n: usize) -> CallResult<Vec<f64>> {
         let f = "fmi2GetNominalsOfContinuousStates";
         self.require_me(f)?;

@@ -47,7 +47,7 @@ fn build_cdylib() -> Result<PathBuf, String> {
 }
 
 /// The cbindgen header written by build.rs (newest one in the target dir).
-fn find_header(dir: &Path) -> Option<PathBuf> {
+fn find_header(dir: &Path, file: &str) -> Option<PathBuf> {
     let build = dir.join("build");
     let mut best: Option<(std::time::SystemTime, PathBuf)> = None;
     for e in std::fs::read_dir(build).ok()?.flatten() {
@@ -55,7 +55,7 @@ fn find_header(dir: &Path) -> Option<PathBuf> {
         if !name.to_string_lossy().starts_with("hydroservo-") {
             continue;
         }
-        let h = e.path().join("out").join("hydroservo_fmi2.h");
+        let h = e.path().join("out").join(file);
         if let Ok(m) = std::fs::metadata(&h).and_then(|m| m.modified()) {
             if best.as_ref().is_none_or(|(t, _)| m > *t) {
                 best = Some((m, h));
@@ -103,6 +103,28 @@ fn zip_fmu(out: &Path, entry: &ModelEntry, so: &[u8]) -> Result<(), String> {
     )
 }
 
+/// The FMI 3.0 archive of a model: the FMI 3.0 modelDescription.xml, the
+/// same binary under the FMI 3.0 platform name, the documentation.
+fn zip_fmu3(out: &Path, entry: &ModelEntry, so: &[u8]) -> Result<(), String> {
+    write_zip(
+        out,
+        vec![
+            (
+                "modelDescription.xml".into(),
+                (entry.model_description_fmi3)().into_bytes(),
+            ),
+            (
+                format!("binaries/x86_64-linux/{}.so", entry.name),
+                so.to_vec(),
+            ),
+            (
+                "documentation/index.html".into(),
+                index_html(entry).into_bytes(),
+            ),
+        ],
+    )
+}
+
 /// The coupled NC axis as an SSP archive: `fmu/ssp/SystemStructure.ssd` and
 /// the FMUs it names under `resources/`.
 fn zip_ssp(root: &Path, out_dir: &Path) -> Result<PathBuf, String> {
@@ -126,14 +148,19 @@ pub fn package_all(write_xml: bool) -> Result<Vec<PathBuf>, String> {
     let root = workspace_root();
     let out_dir = root.join("target").join("fmu");
     std::fs::create_dir_all(out_dir.join("include")).map_err(|e| e.to_string())?;
-    if let Some(h) = profile_dir().ok().and_then(|d| find_header(&d)) {
-        std::fs::copy(&h, out_dir.join("include").join("hydroservo_fmi2.h"))
-            .map_err(|e| format!("copy header: {e}"))?;
+    for file in ["hydroservo_fmi2.h", "hydroservo_fmi3.h"] {
+        if let Some(h) = profile_dir().ok().and_then(|d| find_header(&d, file)) {
+            std::fs::copy(&h, out_dir.join("include").join(file))
+                .map_err(|e| format!("copy header {file}: {e}"))?;
+        }
     }
+    std::fs::create_dir_all(out_dir.join("fmi3")).map_err(|e| e.to_string())?;
     let mut written = Vec::new();
     for entry in models() {
         let fmu = out_dir.join(format!("{}.fmu", entry.name));
         zip_fmu(&fmu, &entry, &so)?;
+        let fmu3 = out_dir.join("fmi3").join(format!("{}.fmu", entry.name));
+        zip_fmu3(&fmu3, &entry, &so)?;
         // the unpacked binary too, for C hosts and tests that dlopen it directly
         let bin = out_dir.join(format!("{}.so", entry.name));
         std::fs::write(&bin, &so).map_err(|e| e.to_string())?;

@@ -15,7 +15,7 @@ use std::any::Any;
 /// # Safety
 /// The reference is used within one exported call; fmi2FreeFMUstate takes
 /// the handle out of the registry before freeing it.
-unsafe fn state_box<'a>(s: fmi2FMUstate) -> Result<&'a mut StateBox, CallError> {
+pub(crate) unsafe fn state_box<'a>(s: fmi2FMUstate) -> Result<&'a mut StateBox, CallError> {
     if s.is_null() {
         return Err(CallError::new("FMU state is NULL"));
     }
@@ -40,7 +40,7 @@ unsafe fn state_box<'a>(s: fmi2FMUstate) -> Result<&'a mut StateBox, CallError> 
 ///
 /// # Safety
 /// `slot` is non-NULL and writable.
-unsafe fn put_state(
+pub(crate) unsafe fn put_state(
     slot: *mut fmi2FMUstate,
     model: &'static str,
     data: Box<dyn Any + Send>,

@@ -17,12 +17,42 @@ pub const INSTANCE_MAGIC: u64 = 0x4859_4452_4f53_5256; // "HYDROSRV"
 /// Marks an FMU state allocated by this library.
 pub const STATE_MAGIC: u64 = 0x4859_4452_5354_4154;
 
+/// The host's logger: FMI 2.0's variadic one inside the callback struct, or
+/// FMI 3.0's `fmi3LogMessageCallback` with its instance environment.
+#[derive(Clone, Copy)]
+pub enum HostLogger {
+    Fmi2(fmi2CallbackFunctions),
+    Fmi3 {
+        log: crate::fmi3::types::fmi3LogMessageCallback,
+        env: *mut std::ffi::c_void,
+    },
+}
+
+impl HostLogger {
+    /// Send one message to the host, if it gave a logger.
+    pub fn send(&self, name: &CString, status: fmi2Status, category: &str, msg: &str) {
+        match self {
+            HostLogger::Fmi2(cb) => log_raw(cb, name, status, category, msg),
+            HostLogger::Fmi3 { log, env } => {
+                #[cfg(test)]
+                tests::LOGGED.with(|l| l.borrow_mut().push((status, msg.to_string())));
+                let Some(log) = log else { return };
+                let cat = CString::new(category).unwrap_or_default();
+                let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
+                // SAFETY: the host's logger, called with its declared
+                // arguments: strings that outlive the call
+                unsafe { log(*env, status, cat.as_ptr(), text.as_ptr()) };
+            }
+        }
+    }
+}
+
 pub struct Instance {
     pub magic: u64,
     pub name: String,
     pub c_name: CString,
     pub resource_location: String,
-    pub callbacks: fmi2CallbackFunctions,
+    pub callbacks: HostLogger,
     pub logging_on: bool,
     pub categories: [bool; LOG_CATEGORIES.len()],
     pub slave: Box<dyn Slave>,
@@ -79,7 +109,7 @@ impl Instance {
     /// Log under `category` if debug logging is on for it.
     pub fn log(&self, status: fmi2Status, category: &str, msg: &str) {
         if self.category_enabled(category) {
-            log_raw(&self.callbacks, &self.c_name, status, category, msg);
+            self.callbacks.send(&self.c_name, status, category, msg);
         }
     }
 
@@ -93,7 +123,7 @@ impl Instance {
         };
         let explicitly_off = category_index(cat).is_some_and(|i| !self.categories[i]);
         if !explicitly_off {
-            log_raw(&self.callbacks, &self.c_name, status, cat, &err.message);
+            self.callbacks.send(&self.c_name, status, cat, &err.message);
         }
         status
     }
@@ -105,13 +135,8 @@ impl Instance {
             .is_some_and(|i| !self.categories[i])
             && self.logging_on;
         if !explicitly_off {
-            log_raw(
-                &self.callbacks,
-                &self.c_name,
-                FMI2_WARNING,
-                "logStatusWarning",
-                msg,
-            );
+            self.callbacks
+                .send(&self.c_name, FMI2_WARNING, "logStatusWarning", msg);
         }
     }
 

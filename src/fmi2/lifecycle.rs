@@ -3,7 +3,7 @@
 //! fmi2SetupExperiment, the initialization mode, fmi2Terminate, fmi2Reset.
 
 use super::call::{call, instance, ok, opt_str, slice};
-use super::instance::{log_raw, Instance, INSTANCE_MAGIC};
+use super::instance::{log_raw, HostLogger, Instance, INSTANCE_MAGIC};
 use super::live::{self, Kind};
 use super::types::*;
 use crate::registry;
@@ -89,7 +89,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             name,
             c_name,
             resource_location,
-            callbacks,
+            callbacks: HostLogger::Fmi2(callbacks),
             logging_on: on,
             categories,
             slave: (entry.make)(kind),

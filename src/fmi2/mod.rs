@@ -16,13 +16,13 @@
 #![allow(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
-mod call;
+pub(crate) mod call;
 mod cosim;
-mod fmu_state;
+pub(crate) mod fmu_state;
 mod get_set;
-mod instance;
+pub(crate) mod instance;
 mod lifecycle;
-mod live;
+pub(crate) mod live;
 pub mod local;
 mod model_exchange;
 mod signatures;

@@ -126,6 +126,8 @@ const MODEL_EXCHANGE_ONLY: &[&str] = &[
 
 /// The interface `fname` belongs to, None for the common functions.
 pub fn interface(fname: &str) -> Option<Kind> {
+    let r = row(fname);
+    let fname: &str = &r;
     if CO_SIMULATION_ONLY.contains(&fname) {
         Some(Kind::CoSimulation)
     } else if MODEL_EXCHANGE_ONLY.contains(&fname) {
@@ -135,12 +137,50 @@ pub fn interface(fname: &str) -> Option<Kind> {
     }
 }
 
+/// The row of the table that decides for `fname`: its own for an FMI 2.0
+/// function; for an FMI 3.0 one the row of its FMI 2.0 counterpart (FMI
+/// 3.0 keeps the states this FMU enters: step mode is `stepComplete`);
+/// FMI 3.0 functions without one (inquiries, the clock and interval
+/// functions this FMU refuses in their bodies) take the `fmi2FreeInstance`
+/// row: every state but Fatal.
+pub fn row(fname: &str) -> std::borrow::Cow<'_, str> {
+    let Some(rest) = fname.strip_prefix("fmi3") else {
+        return fname.into();
+    };
+    let same = match rest {
+        "GetFloat64" | "GetFloat32" => "GetReal",
+        "SetFloat64" | "SetFloat32" => "SetReal",
+        "GetInt8" | "GetUInt8" | "GetInt16" | "GetUInt16" | "GetInt32" | "GetUInt32"
+        | "GetInt64" | "GetUInt64" => "GetInteger",
+        "SetInt8" | "SetUInt8" | "SetInt16" | "SetUInt16" | "SetInt32" | "SetUInt32"
+        | "SetInt64" | "SetUInt64" => "SetInteger",
+        "GetBinary" => "GetString",
+        "SetBinary" => "SetString",
+        "GetFMUState" => "GetFMUstate",
+        "SetFMUState" => "SetFMUstate",
+        "FreeFMUState" => "FreeFMUstate",
+        "SerializedFMUStateSize" => "SerializedFMUstateSize",
+        "SerializeFMUState" => "SerializeFMUstate",
+        "DeserializeFMUState" => "DeSerializeFMUstate",
+        "GetAdjointDerivative" => "GetDirectionalDerivative",
+        "UpdateDiscreteStates" => "NewDiscreteStates",
+        "GetContinuousStateDerivatives" => "GetDerivatives",
+        "GetOutputDerivatives" => "GetRealOutputDerivatives",
+        "EnterStepMode" => "DoStep",
+        other => other,
+    };
+    let two = format!("fmi2{same}");
+    if TABLE.iter().any(|(n, _)| *n == two) {
+        two.into()
+    } else {
+        "fmi2FreeInstance".into()
+    }
+}
+
 /// The states in which `fname` is allowed (none for a name not in the table).
 pub fn mask(fname: &str) -> Mask {
-    TABLE
-        .iter()
-        .find(|(n, _)| *n == fname)
-        .map_or(0, |(_, m)| *m)
+    let r = row(fname);
+    TABLE.iter().find(|(n, _)| *n == r).map_or(0, |(_, m)| *m)
 }
 
 pub fn allowed(fname: &str, phase: Phase) -> bool {

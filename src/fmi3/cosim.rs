@@ -1,0 +1,96 @@
+//! FMI 3.0 co-simulation: fmi3DoStep (never returns early: no event mode,
+//! no intermediate update), step mode, output derivatives (not provided).
+
+use super::types::*;
+use crate::fmi2::call::call;
+use crate::fmi2::types::FMI2_OK;
+use crate::simulation::CallError;
+use libc::size_t;
+
+/// # Safety
+/// The four out-parameters are NULL (refused) or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DoStep(
+    instance: fmi3Instance,
+    currentCommunicationPoint: fmi3Float64,
+    communicationStepSize: fmi3Float64,
+    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut fmi3Float64,
+) -> fmi3Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    call(
+        instance,
+        "fmi3DoStep",
+        || format!("t = {currentCommunicationPoint:.6}, h = {communicationStepSize:e}"),
+        |inst| {
+            if eventHandlingNeeded.is_null()
+                || terminateSimulation.is_null()
+                || earlyReturn.is_null()
+                || lastSuccessfulTime.is_null()
+            {
+                return Err(CallError::new("fmi3DoStep: an output argument is NULL"));
+            }
+            let before = inst.slave.solver_stats();
+            let events = inst
+                .slave
+                .do_step(currentCommunicationPoint, communicationStepSize)?;
+            inst.events(&events);
+            if inst.recorder.is_some() {
+                let t = inst.slave.time();
+                if let Some(r) = inst.recorder.as_mut() {
+                    r.do_step_call(currentCommunicationPoint, communicationStepSize, "fmi3OK");
+                    for e in &events {
+                        r.event(t, e.message.clone());
+                    }
+                }
+                inst.record_step(before);
+            }
+            // SAFETY: all four non-NULL and writable by the caller's contract
+            unsafe {
+                *eventHandlingNeeded = FMI3_FALSE;
+                *terminateSimulation = FMI3_FALSE;
+                *earlyReturn = FMI3_FALSE;
+                *lastSuccessfulTime = inst.slave.time();
+            }
+            Ok(FMI2_OK)
+        },
+    )
+}
+
+/// # Safety
+/// Any `instance` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
+    call(instance, "fmi3EnterStepMode", String::new, |_| {
+        Err(CallError::new(
+            "fmi3EnterStepMode: this FMU has no event mode in co-simulation (hasEventMode = false): it is in step mode after fmi3ExitInitializationMode",
+        ))
+    })
+}
+
+/// # Safety
+/// Pointers are not read: output derivatives are not provided.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    orders: *const fmi3Int32,
+    values: *mut fmi3Float64,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (valueReferences, orders, values, nValues);
+    call(
+        instance,
+        "fmi3GetOutputDerivatives",
+        || format!("nvr = {nValueReferences}"),
+        |_| {
+            Err(CallError::new(
+                "fmi3GetOutputDerivatives: not provided (maxOutputDerivativeOrder = 0)",
+            ))
+        },
+    )
+}

@@ -1,0 +1,286 @@
+//! FMI 3.0 Model Exchange: the same state vector, derivatives, event
+//! indicators and time events as FMI 2.0 (`fmi2::model_exchange`).
+
+use super::types::*;
+use crate::fmi2::call::{call, ok, slice, slice_mut};
+use crate::fmi2::types::FMI2_OK;
+use crate::simulation::CallError;
+use libc::size_t;
+
+/// # Safety
+/// `out` points to `n` writable values.
+unsafe fn write_out(
+    out: *mut f64,
+    n: size_t,
+    what: &str,
+    values: &[f64],
+) -> Result<fmi3Status, CallError> {
+    // SAFETY: `n` writable values by the caller's contract
+    let o = unsafe { slice_mut(out, n, what) }?;
+    o.copy_from_slice(values);
+    Ok(FMI2_OK)
+}
+
+/// # Safety
+/// Each out-parameter is NULL (refused) or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    instance: fmi3Instance,
+    discreteStatesNeedUpdate: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    nextEventTimeDefined: *mut fmi3Boolean,
+    nextEventTime: *mut fmi3Float64,
+) -> fmi3Status {
+    call(instance, "fmi3UpdateDiscreteStates", String::new, |inst| {
+        let flags = [
+            discreteStatesNeedUpdate,
+            terminateSimulation,
+            nominalsOfContinuousStatesChanged,
+            valuesOfContinuousStatesChanged,
+            nextEventTimeDefined,
+        ];
+        if flags.iter().any(|p| p.is_null()) || nextEventTime.is_null() {
+            return Err(CallError::new(
+                "fmi3UpdateDiscreteStates: an output argument is NULL",
+            ));
+        }
+        let e = inst.slave.new_discrete_states()?;
+        // SAFETY: all non-NULL and writable by the caller's contract
+        unsafe {
+            for p in &flags[..4] {
+                **p = FMI3_FALSE;
+            }
+            *nextEventTimeDefined = if e.next_event_time.is_some() {
+                FMI3_TRUE
+            } else {
+                FMI3_FALSE
+            };
+            *nextEventTime = e.next_event_time.unwrap_or(0.0);
+        }
+        Ok(FMI2_OK)
+    })
+}
+
+/// # Safety
+/// Any `instance` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
+    call(instance, "fmi3EvaluateDiscreteStates", String::new, |_| {
+        Err(CallError::new(
+            "fmi3EvaluateDiscreteStates: not provided (providesEvaluateDiscreteStates = false; the model has no discrete states)",
+        ))
+    })
+}
+
+/// # Safety
+/// Any `instance` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+    call(
+        instance,
+        "fmi3EnterContinuousTimeMode",
+        String::new,
+        |inst| ok(inst.slave.enter_continuous_time_mode()),
+    )
+}
+
+/// # Safety
+/// The two flags are NULL (refused) or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    instance: fmi3Instance,
+    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    enterEventMode: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    call(
+        instance,
+        "fmi3CompletedIntegratorStep",
+        String::new,
+        |inst| {
+            if enterEventMode.is_null() || terminateSimulation.is_null() {
+                return Err(CallError::new(
+                    "fmi3CompletedIntegratorStep: enterEventMode or terminateSimulation is NULL",
+                ));
+            }
+            let events = inst.slave.completed_integrator_step()?;
+            inst.events(&events);
+            if let Some(r) = inst.recorder.as_mut() {
+                let t = inst.slave.time();
+                for e in &events {
+                    r.event(t, e.message.clone());
+                }
+                inst.record_step(None);
+            }
+            // SAFETY: both non-NULL and writable
+            unsafe {
+                *enterEventMode = FMI3_FALSE;
+                *terminateSimulation = FMI3_FALSE;
+            }
+            Ok(FMI2_OK)
+        },
+    )
+}
+
+/// # Safety
+/// Any `instance` (registry-checked).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    call(
+        instance,
+        "fmi3SetTime",
+        || format!("{time}"),
+        |inst| ok(inst.slave.set_time(time)),
+    )
+}
+
+/// # Safety
+/// `continuousStates` points to `nContinuousStates` values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    instance: fmi3Instance,
+    continuousStates: *const fmi3Float64,
+    nContinuousStates: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3SetContinuousStates",
+        || format!("nx = {nContinuousStates}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let x = unsafe { slice(continuousStates, nContinuousStates, "continuousStates") }?;
+            ok(inst.slave.set_continuous_states(x))
+        },
+    )
+}
+
+/// # Safety
+/// `derivatives` points to `n` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    instance: fmi3Instance,
+    derivatives: *mut fmi3Float64,
+    nContinuousStates: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3GetContinuousStateDerivatives",
+        || format!("nx = {nContinuousStates}"),
+        |inst| {
+            let d = inst.slave.get_derivatives(nContinuousStates)?;
+            // SAFETY: the caller's contract
+            unsafe { write_out(derivatives, nContinuousStates, "derivatives", &d) }
+        },
+    )
+}
+
+/// # Safety
+/// `eventIndicators` points to `n` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    instance: fmi3Instance,
+    eventIndicators: *mut fmi3Float64,
+    nEventIndicators: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3GetEventIndicators",
+        || format!("ni = {nEventIndicators}"),
+        |inst| {
+            let z = inst.slave.get_event_indicators(nEventIndicators)?;
+            // SAFETY: the caller's contract
+            unsafe { write_out(eventIndicators, nEventIndicators, "eventIndicators", &z) }
+        },
+    )
+}
+
+/// # Safety
+/// `continuousStates` points to `n` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    instance: fmi3Instance,
+    continuousStates: *mut fmi3Float64,
+    nContinuousStates: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3GetContinuousStates",
+        || format!("nx = {nContinuousStates}"),
+        |inst| {
+            let x = inst.slave.get_continuous_states(nContinuousStates)?;
+            // SAFETY: the caller's contract
+            unsafe { write_out(continuousStates, nContinuousStates, "continuousStates", &x) }
+        },
+    )
+}
+
+/// # Safety
+/// `nominals` points to `n` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    instance: fmi3Instance,
+    nominals: *mut fmi3Float64,
+    nContinuousStates: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3GetNominalsOfContinuousStates",
+        || format!("nx = {nContinuousStates}"),
+        |inst| {
+            let n = inst.slave.get_nominals(nContinuousStates)?;
+            // SAFETY: the caller's contract
+            unsafe { write_out(nominals, nContinuousStates, "nominals", &n) }
+        },
+    )
+}
+
+/// # Safety
+/// `nEventIndicators` is NULL (refused) or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+    instance: fmi3Instance,
+    nEventIndicators: *mut size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3GetNumberOfEventIndicators",
+        String::new,
+        |inst| {
+            if nEventIndicators.is_null() {
+                return Err(CallError::new(
+                    "fmi3GetNumberOfEventIndicators: argument is NULL",
+                ));
+            }
+            // SAFETY: non-NULL and writable
+            unsafe { *nEventIndicators = inst.slave.n_event_indicators() };
+            Ok(FMI2_OK)
+        },
+    )
+}
+
+/// # Safety
+/// `nContinuousStates` is NULL (refused) or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+    instance: fmi3Instance,
+    nContinuousStates: *mut size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3GetNumberOfContinuousStates",
+        String::new,
+        |inst| {
+            if nContinuousStates.is_null() {
+                return Err(CallError::new(
+                    "fmi3GetNumberOfContinuousStates: argument is NULL",
+                ));
+            }
+            // SAFETY: non-NULL and writable
+            unsafe { *nContinuousStates = inst.slave.n_states() };
+            Ok(FMI2_OK)
+        },
+    )
+}

@@ -1,0 +1,744 @@
+//! FMI 3.0 getters and setters. The models have Float64, Boolean and
+//! String variables; for every other type a call with value references is
+//! refused by name (an empty call is fine). Scalars only: nValues must
+//! equal nValueReferences. Beyond the FMI 2.0 value references FMI 3.0
+//! adds the event indicators and `time` as Float64 variables
+//! (`model_description3::Layout`).
+
+use super::types::*;
+use crate::fmi2::call::{call, ok, opt_str, slice, slice_mut};
+use crate::fmi2::instance::Instance;
+use crate::fmi2::types::FMI2_OK;
+use crate::simulation::CallError;
+use libc::size_t;
+use std::ffi::CString;
+
+fn scalars(fname: &str, nvr: size_t, n: size_t) -> Result<(), CallError> {
+    if nvr == n {
+        Ok(())
+    } else {
+        Err(CallError::new(format!(
+            "{fname}: nValues = {n} but nValueReferences = {nvr}: every variable of this FMU is a scalar"
+        )))
+    }
+}
+
+/// The Float64 values of `vrs`: table variables, states and derivatives
+/// through the slave, then the event indicators and time.
+fn get_float64(inst: &mut Instance, vrs: &[u32]) -> Result<Vec<f64>, CallError> {
+    let n = (inst.slave.variables().len() + 2 * inst.slave.n_states()) as u32;
+    let nz = inst.slave.n_event_indicators() as u32;
+    let time_vr = n + nz;
+    let (plain, extra): (Vec<u32>, Vec<u32>) = vrs.iter().partition(|v| **v < n);
+    let plain_values = inst.slave.get_real(&plain)?;
+    if let Some(bad) = extra.iter().find(|v| **v > time_vr) {
+        return Err(CallError::new(format!(
+            "fmi3GetFloat64: unknown value reference {bad}"
+        )));
+    }
+    let indicators = if extra.iter().any(|v| *v < time_vr) {
+        inst.slave.indicator_values()
+    } else {
+        Vec::new()
+    };
+    let mut p = plain_values.into_iter();
+    Ok(vrs
+        .iter()
+        .map(|v| {
+            if *v < n {
+                p.next().unwrap_or(0.0)
+            } else if *v == time_vr {
+                inst.slave.time()
+            } else {
+                indicators.get((*v - n) as usize).copied().unwrap_or(0.0)
+            }
+        })
+        .collect())
+}
+
+/// A type this FMU has no variables of.
+fn none_of(fname: &str, ty: &str, model: &str, vrs: &[u32]) -> Result<fmi3Status, CallError> {
+    match vrs.first() {
+        None => Ok(FMI2_OK),
+        Some(v) => Err(CallError::new(format!(
+            "{fname}: value reference {v}: {model} has no {ty} variables"
+        ))),
+    }
+}
+
+/// # Safety
+/// `vr` has `nvr` elements, `values` `n` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFloat64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3Float64,
+    nValues: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3GetFloat64",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract (both arrays)
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            // SAFETY: see above
+            let out = unsafe { slice_mut(values, nValues, "values") }?;
+            scalars("fmi3GetFloat64", nValueReferences, nValues)?;
+            out.copy_from_slice(&get_float64(inst, vrs)?);
+            Ok(FMI2_OK)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements, `values` `n` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFloat64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3Float64,
+    nValues: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3SetFloat64",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract (both arrays)
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            // SAFETY: see above
+            let vals = unsafe { slice(values, nValues, "values") }?;
+            scalars("fmi3SetFloat64", nValueReferences, nValues)?;
+            ok(inst.slave.set_real(vrs, vals))
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements, `values` `n` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3Boolean,
+    nValues: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3GetBoolean",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract (both arrays)
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            // SAFETY: see above
+            let out = unsafe { slice_mut(values, nValues, "values") }?;
+            scalars("fmi3GetBoolean", nValueReferences, nValues)?;
+            for (o, v) in out.iter_mut().zip(inst.slave.get_boolean(vrs)?) {
+                *o = if v { FMI3_TRUE } else { FMI3_FALSE };
+            }
+            Ok(FMI2_OK)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements, `values` `n` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3Boolean,
+    nValues: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3SetBoolean",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract (both arrays)
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            // SAFETY: see above
+            let vals = unsafe { slice(values, nValues, "values") }?;
+            scalars("fmi3SetBoolean", nValueReferences, nValues)?;
+            let b: Vec<bool> = vals.iter().map(|v| *v != FMI3_FALSE).collect();
+            ok(inst.slave.set_boolean(vrs, &b))
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements, `values` `n` writable elements; the strings
+/// stay valid until the next call.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetString(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3String,
+    nValues: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3GetString",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract (both arrays)
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            // SAFETY: see above
+            let out = unsafe { slice_mut(values, nValues, "values") }?;
+            scalars("fmi3GetString", nValueReferences, nValues)?;
+            inst.string_buffer = inst
+                .slave
+                .get_string(vrs)?
+                .into_iter()
+                .map(|s| CString::new(s.replace('\0', " ")).unwrap_or_default())
+                .collect();
+            for (o, s) in out.iter_mut().zip(inst.string_buffer.iter()) {
+                *o = s.as_ptr();
+            }
+            Ok(FMI2_OK)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements, `values` `n` NUL-terminated strings.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetString(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3String,
+    nValues: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        "fmi3SetString",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract (both arrays)
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            // SAFETY: see above
+            let ptrs = unsafe { slice(values, nValues, "values") }?;
+            scalars("fmi3SetString", nValueReferences, nValues)?;
+            let mut vals = Vec::with_capacity(ptrs.len());
+            for p in ptrs {
+                // SAFETY: each a NUL-terminated string or NULL (refused)
+                let s = unsafe { opt_str(*p) };
+                vals.push(s.ok_or_else(|| CallError::new("fmi3SetString: a value is NULL"))?);
+            }
+            ok(inst.slave.set_string(vrs, &vals))
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Float32 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFloat32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3Float32,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3GetFloat32",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetFloat32", "Float32", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Float32 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFloat32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3Float32,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3SetFloat32",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetFloat32", "Float32", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Int8 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt8(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3Int8,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3GetInt8",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetInt8", "Int8", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Int8 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt8(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3Int8,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3SetInt8",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetInt8", "Int8", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no UInt8 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt8(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3UInt8,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3GetUInt8",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetUInt8", "UInt8", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no UInt8 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt8(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3UInt8,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3SetUInt8",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetUInt8", "UInt8", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Int16 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt16(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3Int16,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3GetInt16",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetInt16", "Int16", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Int16 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt16(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3Int16,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3SetInt16",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetInt16", "Int16", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no UInt16 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt16(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3UInt16,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3GetUInt16",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetUInt16", "UInt16", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no UInt16 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt16(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3UInt16,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3SetUInt16",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetUInt16", "UInt16", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Int32 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3Int32,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3GetInt32",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetInt32", "Int32", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Int32 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3Int32,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3SetInt32",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetInt32", "Int32", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no UInt32 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3UInt32,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3GetUInt32",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetUInt32", "UInt32", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no UInt32 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3UInt32,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3SetUInt32",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetUInt32", "UInt32", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Int64 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3Int64,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3GetInt64",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetInt64", "Int64", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Int64 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3Int64,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3SetInt64",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetInt64", "Int64", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no UInt64 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3UInt64,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3GetUInt64",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetUInt64", "UInt64", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no UInt64 variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3UInt64,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (values, nValues);
+    call(
+        instance,
+        "fmi3SetUInt64",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetUInt64", "UInt64", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Binary variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBinary(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    valueSizes: *mut size_t,
+    values: *mut fmi3Binary,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (valueSizes, values, nValues);
+    call(
+        instance,
+        "fmi3GetBinary",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetBinary", "Binary", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no Binary variables).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBinary(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    valueSizes: *const size_t,
+    values: *const fmi3Binary,
+    nValues: size_t,
+) -> fmi3Status {
+    let _ = (valueSizes, values, nValues);
+    call(
+        instance,
+        "fmi3SetBinary",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetBinary", "Binary", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no clocks).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetClock(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *mut fmi3Clock,
+) -> fmi3Status {
+    let _ = values;
+    call(
+        instance,
+        "fmi3GetClock",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3GetClock", "Clock", inst.slave.model_name(), vrs)
+        },
+    )
+}
+
+/// # Safety
+/// `vr` has `nvr` elements (the values are not touched: no clocks).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetClock(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: size_t,
+    values: *const fmi3Clock,
+) -> fmi3Status {
+    let _ = values;
+    call(
+        instance,
+        "fmi3SetClock",
+        || format!("nvr = {nValueReferences}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+            none_of("fmi3SetClock", "Clock", inst.slave.model_name(), vrs)
+        },
+    )
+}

@@ -1,0 +1,135 @@
+"""FMI 3.0 archives (target/fmu/fmi3/<Model>.fmu): the same binary and
+models as FMI 2.0, through the fmi3 functions.
+
+* validate_fmu = [] for each archive;
+* Co-Simulation through fmpy's FMI 3.0 host gives bit for bit the FMI 2.0
+  co-simulation numbers (the same solver on the same state);
+* Model Exchange (CVode) reproduces FMI 2.0 co-simulation within the
+  tolerance of test_model_exchange.py;
+* the cbindgen header compiles with the official fmi3Functions.h and every
+  fmi3…TYPE of the official header is assigned its export (a drifted
+  prototype does not compile);
+* a call in the wrong state is refused with the reason through
+  fmi3LogMessageCallback, and the instance stays usable.
+"""
+
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi3 import FMU3Slave
+from fmpy.validation import validate_fmu
+
+from conftest import FMU_DIR
+from test_model_exchange import CASES, REL
+
+FMI3_DIR = FMU_DIR / "fmi3"
+MODELS = ["ServoValve", "HydrostaticGuide", "FeedAxis"]
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmi3_archive_validates(model):
+    path = FMI3_DIR / f"{model}.fmu"
+    assert validate_fmu(str(path)) == []
+    md = read_model_description(str(path))
+    assert md.fmiVersion == "3.0"
+    assert md.coSimulation is not None and md.modelExchange is not None
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_fmi3_co_simulation_is_fmi2_co_simulation_bit_for_bit(case):
+    model, stop, inp, start, _, outputs = CASES[case]
+    kw = dict(fmi_type="CoSimulation", stop_time=stop, step_size=1e-3, output_interval=1e-3,
+              input=inp, start_values=start, output=outputs)
+    two = simulate_fmu(str(FMU_DIR / f"{model}.fmu"), **kw)
+    three = simulate_fmu(str(FMI3_DIR / f"{model}.fmu"), **kw)
+    assert len(two) == len(three)
+    for name in outputs:
+        assert np.ptp(two[name]) > 0, name
+        assert np.array_equal(two[name], three[name]), f"{case}: {name}"
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_fmi3_model_exchange_reproduces_co_simulation(case):
+    model, stop, inp, start, t_event, outputs = CASES[case]
+    kw = dict(stop_time=stop, output_interval=1e-3, input=inp, start_values=start)
+    cs = simulate_fmu(str(FMU_DIR / f"{model}.fmu"), fmi_type="CoSimulation", step_size=1e-3, **kw)
+    me = simulate_fmu(str(FMI3_DIR / f"{model}.fmu"), fmi_type="ModelExchange", solver="CVode",
+                      relative_tolerance=1e-8, **kw)
+    t = cs["time"]
+    keep = np.ones_like(t, bool) if t_event is None else np.abs(t - t_event) > 1.5e-3
+    for name in outputs:
+        got = np.interp(t[keep], me["time"], me[name])
+        err = np.max(np.abs(got - cs[name][keep])) / np.ptp(cs[name])
+        assert err < REL, f"{case}: {name} differs by {err:.2e} of its range"
+
+
+def _official_types():
+    import fmpy
+
+    d = pathlib.Path(os.path.dirname(fmpy.__file__)) / "c-code"
+    names = sorted(set(re.findall(r"typedef\s+[\w\s\*]+?\s(fmi3\w+)TYPE\s*\(", (d / "fmi3FunctionTypes.h").read_text())))
+    return d, names
+
+
+def _typecheck(header_dir, tmp_path, extra=""):
+    d, names = _official_types()
+    body = "\n".join(f"    {n}TYPE *p_{n} = {n};\n    (void)p_{n};" for n in names)
+    src = tmp_path / "tc3.c"
+    src.write_text(f'#include "hydroservo_fmi3.h"\nvoid tc(void);\nvoid tc(void)\n{{\n{body}\n{extra}}}\n')
+    gcc = shutil.which("gcc")
+    assert gcc, "gcc not found"
+    return subprocess.run([gcc, "-std=c11", "-Wall", "-Wextra", "-pedantic", "-Werror", f"-I{header_dir}",
+                           f"-I{d}", "-c", str(src), "-o", str(tmp_path / "tc3.o")],
+                          capture_output=True, text=True, timeout=120), names
+
+
+def test_fmi3_header_matches_every_official_function_type(tmp_path):
+    r, names = _typecheck(FMU_DIR / "include", tmp_path)
+    assert len(names) >= 70, names
+    assert r.returncode == 0, r.stderr
+
+
+def test_fmi3_typecheck_can_fail(tmp_path):
+    text = (FMU_DIR / "include" / "hydroservo_fmi3.h").read_text()
+    drifted, n = re.subn(r"(fmi3Status fmi3DoStep\(fmi3Instance instance,\s+)fmi3Float64", r"\1fmi3Float32", text)
+    assert n == 1, "could not find the fmi3DoStep prototype"
+    d = tmp_path / "drifted"
+    d.mkdir()
+    (d / "hydroservo_fmi3.h").write_text(drifted)
+    r, _ = _typecheck(d, tmp_path)
+    assert r.returncode != 0, "a drifted fmi3DoStep prototype compiled"
+
+
+def test_fmi3_refuses_a_call_in_the_wrong_state_with_the_reason(tmp_path):
+    path = FMI3_DIR / "ServoValve.fmu"
+    md = read_model_description(str(path))
+    unzipped = extract(str(path), str(tmp_path / "sv3"))
+    messages = []
+
+    def log(env, status, category, message):
+        messages.append((status, category.decode(), message.decode()))
+
+    s = FMU3Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="fmi3")
+    s.instantiate(logMessage=log)
+    with pytest.raises(Exception):
+        s.doStep(0.0, 1e-3)  # before initialisation
+    assert any(st == 3 and "fmi3DoStep is not allowed in state instantiated" in m for st, _, m in messages), messages
+    # still usable: the normal sequence runs
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s.setFloat64([vr["i_diff"]], [10e-3])
+    for k in range(50):
+        s.doStep(k * 1e-3, 1e-3)
+    (t,) = s.getFloat64([vr["time"]])
+    (y,) = s.getFloat64([vr["y_spool"]])
+    assert t == pytest.approx(0.05) and y > 1e-5
+    s.terminate()
+    s.freeInstance()
