@@ -57,10 +57,11 @@ impl Bytes<'_> {
 }
 
 /// Instantiate model `k` (mod the number of models) for co-simulation, or
-/// for Model Exchange when bit 7 of `k` is set; NULL if refused.
+/// for Model Exchange when bit 7 of `k` is set, through fmi3Instantiate…
+/// when bit 6 is set; NULL if refused.
 pub fn instantiate(k: u8, name: &str) -> fmi2Component {
     let models = hydroservo::registry::models();
-    let entry = &models[(k & 0x7f) as usize % models.len()];
+    let entry = &models[(k & 0x3f) as usize % models.len()];
     let kind = if k & 0x80 != 0 { FMI2_MODEL_EXCHANGE } else { FMI2_COSIMULATION };
     let guid = CString::new((entry.token)()).unwrap_or_default();
     let cname = CString::new(name).unwrap_or_default();
@@ -71,6 +72,37 @@ pub fn instantiate(k: u8, name: &str) -> fmi2Component {
         stepFinished: None,
         componentEnvironment: std::ptr::null_mut(),
     };
+    if k & 0x40 != 0 {
+        // SAFETY: valid strings for the duration of the call, no callbacks
+        return unsafe {
+            if k & 0x80 != 0 {
+                hydroservo::fmi3::fmi3InstantiateModelExchange(
+                    cname.as_ptr(),
+                    guid.as_ptr(),
+                    std::ptr::null(),
+                    0,
+                    0,
+                    std::ptr::null_mut(),
+                    None,
+                )
+            } else {
+                hydroservo::fmi3::fmi3InstantiateCoSimulation(
+                    cname.as_ptr(),
+                    guid.as_ptr(),
+                    std::ptr::null(),
+                    0,
+                    0,
+                    0,
+                    0,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null_mut(),
+                    None,
+                    None,
+                )
+            }
+        };
+    }
     // SAFETY: valid strings and callbacks for the duration of the call
     unsafe {
         fmi2Instantiate(

@@ -13,6 +13,7 @@ mod common;
 use common::{instantiate, Bytes};
 use hydroservo::fmi2::types::*;
 use hydroservo::fmi2::*;
+use hydroservo::fmi3;
 use libfuzzer_sys::fuzz_target;
 use std::ffi::CString;
 
@@ -39,7 +40,7 @@ fuzz_target!(|data: &[u8]| {
     let mut ops = 0;
     while !b.is_empty() && ops < MAX_OPS {
         ops += 1;
-        let op = b.u8() % 26;
+        let op = b.u8() % 30;
         let slot = (b.u8() & 1) as usize;
         let c = inst[slot];
         let n = (b.u8() % 4) as usize;
@@ -224,6 +225,51 @@ fuzz_target!(|data: &[u8]| {
                     check(fmi2GetDerivatives(c, p, n));
                     check(fmi2GetEventIndicators(c, p, n));
                     check(fmi2GetNominalsOfContinuousStates(c, p, n));
+                }
+                26 => {
+                    let (mut a, mut b2, mut c2, mut t) = (0u8, 0u8, 0u8, 0.0);
+                    let t0 = b.f64();
+                    // a bad step size (NaN, negative, 0) or a small one: a huge one
+                    // only costs time (the solver's step limit), as op 3 says
+                    let h = match b.u8() % 4 {
+                        0 => f64::NAN,
+                        1 => -1e-3,
+                        2 => b.f64_raw().abs() % 0.02,
+                        _ => 1e-3,
+                    };
+                    check(fmi3::fmi3DoStep(c, t0, h, 1, &mut a, &mut b2, &mut c2, &mut t));
+                    check(fmi3::fmi3DoStep(c, t, 1e-3, 1, &mut a, &mut b2, &mut c2, &mut t));
+                }
+                27 => {
+                    let vs: Vec<u32> = (0..nn).map(|_| b.u32() % 96).collect();
+                    let mut out = vec![0.0; nn];
+                    let nv = if b.u8() % 4 == 0 { nn + 1 } else { nn };
+                    let mut big = vec![0.0; nv];
+                    check(fmi3::fmi3GetFloat64(c, vs.as_ptr(), nn, out.as_mut_ptr(), nn));
+                    check(fmi3::fmi3GetFloat64(c, vs.as_ptr(), nn, big.as_mut_ptr(), nv));
+                    let vals = [b.f64(), b.f64(), b.f64()];
+                    check(fmi3::fmi3SetFloat64(c, vs.as_ptr(), nn, vals.as_ptr(), nn));
+                }
+                28 => {
+                    check(fmi3::fmi3EnterInitializationMode(c, b.u8() % 2, b.f64(), b.f64(), b.u8() % 2, b.f64()));
+                    check(fmi3::fmi3ExitInitializationMode(c));
+                    let mut f = [0u8; 5];
+                    let mut t = 0.0;
+                    let [p0, p1, p2, p3, p4] = f.each_mut().map(|p| p as *mut u8);
+                    check(fmi3::fmi3UpdateDiscreteStates(c, p0, p1, p2, p3, p4, &mut t));
+                    check(fmi3::fmi3EnterContinuousTimeMode(c));
+                }
+                29 => {
+                    let k = b.u8() as usize % states.len();
+                    let before = states[k];
+                    let s = fmi3::fmi3GetFMUState(c, &mut states[k]);
+                    check(s);
+                    if before.is_null() && s == FMI2_OK {
+                        live_states.push((slot, states[k]));
+                    }
+                    check(fmi3::fmi3SetFMUState(c, states[b.u8() as usize % states.len()]));
+                    check(fmi3::fmi3Terminate(c));
+                    check(fmi3::fmi3Reset(c));
                 }
                 _ => {
                     // a foreign pointer as instance and as state
