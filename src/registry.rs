@@ -42,6 +42,8 @@ pub trait Slave: Send {
     fn get_boolean(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>>;
     fn get_string(&mut self, vrs: &[u32]) -> CallResult<Vec<String>>;
     fn do_step(&mut self, t: f64, h: f64) -> CallResult<Vec<Event>>;
+    /// A step that may end early at a physical event (FMI 3.0 early return).
+    fn do_step_to_event(&mut self, t: f64, h: f64) -> CallResult<(Vec<Event>, Option<f64>)>;
     fn terminate(&mut self) -> CallResult<()>;
     fn reset(&mut self) -> CallResult<()>;
     fn get_state(&self) -> CallResult<Box<dyn Any + Send>>;
@@ -119,6 +121,9 @@ impl<M: Model> Slave for Simulation<M> {
     }
     fn completed_integrator_step(&mut self) -> CallResult<Vec<Event>> {
         Simulation::completed_integrator_step(self)
+    }
+    fn do_step_to_event(&mut self, t: f64, h: f64) -> CallResult<(Vec<Event>, Option<f64>)> {
+        Simulation::do_step_to_event(self, t, h)
     }
     fn n_event_indicators(&self) -> usize {
         M::EVENT_INDICATORS.len()

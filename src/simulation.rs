@@ -564,6 +564,55 @@ impl<M: Model> Simulation<M> {
         }
     }
 
+    /// fmi3DoStep with early return allowed: as [`Self::do_step`], but when
+    /// an event indicator changes sign inside the step (a stop reached, a
+    /// contact, cavitation) the step ends just past that instant, located
+    /// by bisection on the step length to 1e-9 of the step (each trial
+    /// integrates from the step's start, so the result is a state the
+    /// solver reached, not an interpolation). Returns the events and the
+    /// early end time, if the step ended early.
+    pub fn do_step_to_event(&mut self, t: f64, h: f64) -> CallResult<(Vec<Event>, Option<f64>)> {
+        let Some(m0) = self.model.clone() else {
+            return self.do_step(t, h).map(|e| (e, None));
+        };
+        let full = self.do_step(t, h)?;
+        let crossed = |a: &[f64], b: &[f64]| a.iter().zip(b).any(|(x, y)| (*x > 0.0) != (*y > 0.0));
+        let z0 = m0.event_indicators(&self.store, t);
+        let z1 = self.indicator_values();
+        if !crossed(&z0, &z1) {
+            return Ok((full, None));
+        }
+        let (mut lo, mut hi) = (0.0, h);
+        let mut best: Option<(M, Vec<Event>)> = None;
+        let eps = (1e-9 * h).max(4.0 * f64::EPSILON * t.abs().max(h));
+        while hi - lo > eps {
+            let mid = 0.5 * (lo + hi);
+            let mut m = m0.clone();
+            let mut events = Vec::new();
+            if let Err(e) = m.do_step(&self.store, t, mid, &mut events) {
+                self.phase = Phase::Error;
+                return Err(CallError::new(format!(
+                    "fmi3DoStep at t = {t}: locating the event inside the step: {e}"
+                )));
+            }
+            if crossed(&z0, &m.event_indicators(&self.store, t + mid)) {
+                hi = mid;
+                best = Some((m, events));
+            } else {
+                lo = mid;
+            }
+        }
+        let Some((m, events)) = best else {
+            // the crossing is within eps of the step's end: the full step stands
+            return Ok((full, None));
+        };
+        self.time = t + hi;
+        m.write_outputs(&mut self.store, self.time);
+        self.model = Some(m);
+        self.outputs_dirty = false;
+        Ok((events, Some(self.time)))
+    }
+
     // ------------------------------------------------------------ Model Exchange
 
     fn require_me(&self, fname: &str) -> CallResult<()> {
@@ -1009,5 +1058,58 @@ mod input_derivative_tests {
             crate::model_description::model_description::<HydrostaticGuide>()
                 .contains("canInterpolateInputs=\"true\"")
         );
+    }
+}
+
+#[cfg(test)]
+mod early_return_tests {
+    use super::*;
+    use crate::models::servo_valve::{ServoValve, V};
+
+    fn valve(current: f64) -> Simulation<ServoValve> {
+        let mut s = Simulation::<ServoValve>::new();
+        s.setup_experiment(None, 0.0, None).expect("setup");
+        s.enter_initialization_mode().expect("init");
+        s.exit_initialization_mode().expect("exit");
+        s.set_real(&[V::i_diff as u32], &[current])
+            .expect("current");
+        s
+    }
+
+    #[test]
+    fn a_step_ends_where_the_spool_reaches_its_stop() {
+        // a coil-rating current drives the spool onto its stop within 50 ms
+        let mut s = valve(50e-3);
+        let (_, early) = s.do_step_to_event(0.0, 0.05).expect("step");
+        let te = early.expect("the spool reaches its stop inside the step");
+        assert!(te > 1e-4 && te < 0.05, "{te}");
+        assert_eq!(s.time(), te);
+        let z = s.indicator_values();
+        // just past the crossing: the spool indicator is the one that turned
+        assert!(z[0] <= 0.0 && z[0] > -1e-9, "y_stop - y = {}", z[0]);
+        // the same instant reached by an ordinary step from the start agrees
+        let mut r = valve(50e-3);
+        r.do_step(0.0, te).expect("reference");
+        let y = |s: &mut Simulation<ServoValve>| s.get_real(&[V::y_spool as u32]).expect("y")[0];
+        assert!(
+            (y(&mut s) - y(&mut r)).abs() < 1e-12,
+            "{} {}",
+            y(&mut s),
+            y(&mut r)
+        );
+        // and the next step goes on from there to the full communication point
+        let (_, again) = s.do_step_to_event(te, 0.05 - te).expect("rest");
+        assert!(again.is_none() || again.is_some_and(|t| t > te));
+    }
+
+    #[test]
+    fn without_an_event_the_step_is_the_ordinary_one() {
+        let mut a = valve(5e-3);
+        let mut b = valve(5e-3);
+        let (_, early) = a.do_step_to_event(0.0, 0.02).expect("step");
+        assert!(early.is_none());
+        b.do_step(0.0, 0.02).expect("step");
+        let y = |s: &mut Simulation<ServoValve>| s.get_real(&[V::y_spool as u32]).expect("y")[0];
+        assert_eq!(y(&mut a).to_bits(), y(&mut b).to_bits());
     }
 }

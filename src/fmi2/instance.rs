@@ -60,6 +60,9 @@ pub struct Instance {
     pub string_buffer: Vec<CString>,
     /// This instance's Rerun recording, if switched on.
     pub recorder: Option<Recorder>,
+    /// FMI 3.0 co-simulation with `earlyReturnAllowed`: fmi3DoStep ends a
+    /// step at the first physical event inside it.
+    pub early_return: bool,
 }
 
 /// An FMU state handed to the host.

@@ -95,6 +95,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             slave: (entry.make)(kind),
             string_buffer: Vec::new(),
             recorder: None,
+            early_return: false,
         });
         inst.log(
             FMI2_OK,

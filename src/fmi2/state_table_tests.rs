@@ -612,3 +612,33 @@ fn derivatives_depend_on_nothing_their_declared_dependencies_leave_out() {
         }
     }
 }
+
+#[test]
+fn fmi3_functions_are_checked_against_their_fmi2_rows() {
+    use state_table::{allowed, interface, row};
+    // the FMI 3.0 functions with an FMI 2.0 counterpart share its row
+    for (three, two) in [
+        ("fmi3DoStep", "fmi2DoStep"),
+        ("fmi3GetFloat64", "fmi2GetReal"),
+        ("fmi3SetFloat64", "fmi2SetReal"),
+        ("fmi3GetInt32", "fmi2GetInteger"),
+        ("fmi3UpdateDiscreteStates", "fmi2NewDiscreteStates"),
+        ("fmi3GetContinuousStateDerivatives", "fmi2GetDerivatives"),
+        ("fmi3DeserializeFMUState", "fmi2DeSerializeFMUstate"),
+        ("fmi3EnterEventMode", "fmi2EnterEventMode"),
+        ("fmi3Terminate", "fmi2Terminate"),
+    ] {
+        assert_eq!(row(three), two);
+        assert_eq!(interface(three), interface(two), "{three}");
+        for p in ALL_PHASES {
+            assert_eq!(allowed(three, p), allowed(two, p), "{three} in {p:?}");
+        }
+    }
+    // FMI 3.0 step mode is the co-simulation stepComplete state; event mode
+    // in co-simulation is never entered (hasEventMode = false)
+    assert!(allowed("fmi3DoStep", Phase::StepComplete));
+    assert_eq!(interface("fmi3EnterEventMode"), Some(Kind::ModelExchange));
+    // functions without a counterpart: every live state, the body decides
+    assert_eq!(row("fmi3GetNumberOfContinuousStates"), "fmi2FreeInstance");
+    assert!(!allowed("fmi3GetClock", Phase::Fatal));
+}

@@ -1,5 +1,6 @@
-//! FMI 3.0 co-simulation: fmi3DoStep (never returns early: no event mode,
-//! no intermediate update), step mode, output derivatives (not provided).
+//! FMI 3.0 co-simulation: fmi3DoStep (with `earlyReturnAllowed` it ends a
+//! step at the first physical event inside it; no event mode, no
+//! intermediate update), step mode, output derivatives (not provided).
 
 use super::types::*;
 use crate::fmi2::call::call;
@@ -34,9 +35,15 @@ pub unsafe extern "C" fn fmi3DoStep(
                 return Err(CallError::new("fmi3DoStep: an output argument is NULL"));
             }
             let before = inst.slave.solver_stats();
-            let events = inst
-                .slave
-                .do_step(currentCommunicationPoint, communicationStepSize)?;
+            let (events, early) = if inst.early_return {
+                inst.slave
+                    .do_step_to_event(currentCommunicationPoint, communicationStepSize)?
+            } else {
+                let e = inst
+                    .slave
+                    .do_step(currentCommunicationPoint, communicationStepSize)?;
+                (e, None)
+            };
             inst.events(&events);
             if inst.recorder.is_some() {
                 let t = inst.slave.time();
@@ -52,7 +59,11 @@ pub unsafe extern "C" fn fmi3DoStep(
             unsafe {
                 *eventHandlingNeeded = FMI3_FALSE;
                 *terminateSimulation = FMI3_FALSE;
-                *earlyReturn = FMI3_FALSE;
+                *earlyReturn = if early.is_some() {
+                    FMI3_TRUE
+                } else {
+                    FMI3_FALSE
+                };
                 *lastSuccessfulTime = inst.slave.time();
             }
             Ok(FMI2_OK)

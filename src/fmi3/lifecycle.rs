@@ -33,6 +33,7 @@ unsafe fn instantiate(
     env: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
     refuse: Option<String>,
+    early_return: bool,
 ) -> fmi3Instance {
     let r = catch_unwind(AssertUnwindSafe(|| {
         let host = HostLogger::Fmi3 {
@@ -75,6 +76,7 @@ unsafe fn instantiate(
             slave: (entry.make)(kind),
             string_buffer: Vec::new(),
             recorder: None,
+            early_return,
         });
         inst.log(
             FMI2_OK,
@@ -117,6 +119,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             instanceEnvironment,
             logMessage,
             None,
+            false,
         )
     }
 }
@@ -167,6 +170,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             instanceEnvironment,
             logMessage,
             refuse,
+            earlyReturnAllowed != FMI3_FALSE,
         )
     }
 }
@@ -199,6 +203,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
             instanceEnvironment,
             logMessage,
             Some("this FMU does not support Scheduled Execution (only Model Exchange and Co-Simulation)".into()),
+            false,
         )
     }
 }

@@ -133,3 +133,42 @@ def test_fmi3_refuses_a_call_in_the_wrong_state_with_the_reason(tmp_path):
     assert t == pytest.approx(0.05) and y > 1e-5
     s.terminate()
     s.freeInstance()
+
+
+def _slave(tmp_path, early):
+    path = FMI3_DIR / "ServoValve.fmu"
+    md = read_model_description(str(path))
+    unzipped = extract(str(path), str(tmp_path / f"sv3_{early}"))
+    s = FMU3Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName=f"early{early}")
+    s.instantiate(earlyReturnAllowed=early)
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s.setFloat64([vr["i_diff"]], [50e-3])  # the coil rating: the spool runs onto its stop
+    return s, vr
+
+
+def test_early_return_ends_the_step_where_the_spool_reaches_its_stop(tmp_path):
+    s, vr = _slave(tmp_path, True)
+    _, _, early, t_event = s.doStep(0.0, 0.05)
+    assert early and 0.0 < t_event < 0.05, (early, t_event)
+    (y, stop, z, t) = s.getFloat64([vr["y_spool"], vr["spool_stop"], vr["event_indicator[1]"], vr["time"]])
+    assert t == t_event
+    assert y == pytest.approx(stop, abs=1e-9), "the step ends where y reaches the stop (to 1 nm)"
+    assert -1e-9 < z <= 0.0
+    # the host continues from the event to its communication point (the
+    # spool settles on the stop: at most a few more early returns)
+    t, returns = t_event, 0
+    while t < 0.05 - 1e-12:
+        _, _, e, t = s.doStep(t, 0.05 - t)
+        returns += e
+    assert t == pytest.approx(0.05) and returns <= 3
+    s.terminate()
+    s.freeInstance()
+    # without earlyReturnAllowed the same step runs to its end
+    s, vr = _slave(tmp_path, False)
+    _, _, early, t_end = s.doStep(0.0, 0.05)
+    assert not early and t_end == pytest.approx(0.05)
+    s.terminate()
+    s.freeInstance()
