@@ -44,12 +44,12 @@ pub fn xml_escape(s: &str) -> String {
 }
 
 /// Shortest round-trip text of an f64 (Rust's `{:?}` is exact and parseable by XML readers).
-fn num(v: f64) -> String {
+pub fn num(v: f64) -> String {
     let s = format!("{v:?}");
     s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
 }
 
-fn causality(c: Causality) -> &'static str {
+pub fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -59,7 +59,7 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
         Variability::Fixed => "fixed",
@@ -99,57 +99,7 @@ pub fn model_description<M: Model>() -> String {
         M::NAME,
         !M::INTERPOLATED_INPUTS.is_empty()
     );
-    // units actually used, in the order of the unit list
-    let used: Vec<_> = UNITS
-        .iter()
-        .filter(|u| {
-            table.iter().any(|v| v.unit == u.name) || M::STATES.iter().any(|s| s.unit == u.name)
-        })
-        .collect();
-    if !used.is_empty() {
-        let _ = writeln!(x, "  <UnitDefinitions>");
-        for u in used {
-            let mut base = String::new();
-            for (k, e) in [
-                ("kg", u.kg),
-                ("m", u.m),
-                ("s", u.s),
-                ("A", u.a),
-                ("rad", u.rad),
-            ] {
-                if e != 0 {
-                    let _ = write!(base, r#" {k}="{e}""#);
-                }
-            }
-            let _ = writeln!(x, r#"    <Unit name="{}">"#, xml_escape(u.name));
-            let _ = writeln!(x, "      <BaseUnit{base}/>");
-            for (dn, f) in u.display {
-                let _ = writeln!(
-                    x,
-                    r#"      <DisplayUnit name="{}" factor="{}"/>"#,
-                    xml_escape(dn),
-                    num(1.0 / f)
-                );
-            }
-            let _ = writeln!(x, "    </Unit>");
-        }
-        let _ = writeln!(x, "  </UnitDefinitions>");
-    }
-    let _ = writeln!(x, "  <LogCategories>");
-    for (n, d) in LOG_CATEGORIES {
-        let _ = writeln!(
-            x,
-            r#"    <Category name="{n}" description="{}"/>"#,
-            xml_escape(d)
-        );
-    }
-    let _ = writeln!(x, "  </LogCategories>");
-    let _ = writeln!(
-        x,
-        r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
-        num(M::STOP_TIME),
-        num(M::STEP_SIZE)
-    );
+    units_categories_experiment::<M>(&mut x);
     let _ = writeln!(x, "  <ModelVariables>");
     for (i, v) in table.iter().enumerate() {
         let _ = writeln!(x, "    <!-- index {} -->", i + 1);
@@ -305,6 +255,63 @@ pub fn model_description<M: Model>() -> String {
     let _ = writeln!(x, "  </ModelStructure>");
     let _ = writeln!(x, "</fmiModelDescription>");
     x
+}
+
+/// `<UnitDefinitions>` (the units the tables use), `<LogCategories>` and
+/// `<DefaultExperiment>`: the same in FMI 2.0 and 3.0.
+pub fn units_categories_experiment<M: Model>(x: &mut String) {
+    let table = M::VARIABLES;
+    // units actually used, in the order of the unit list
+    let used: Vec<_> = UNITS
+        .iter()
+        .filter(|u| {
+            table.iter().any(|v| v.unit == u.name) || M::STATES.iter().any(|s| s.unit == u.name)
+        })
+        .collect();
+    if !used.is_empty() {
+        let _ = writeln!(x, "  <UnitDefinitions>");
+        for u in used {
+            let mut base = String::new();
+            for (k, e) in [
+                ("kg", u.kg),
+                ("m", u.m),
+                ("s", u.s),
+                ("A", u.a),
+                ("rad", u.rad),
+            ] {
+                if e != 0 {
+                    let _ = write!(base, r#" {k}="{e}""#);
+                }
+            }
+            let _ = writeln!(x, r#"    <Unit name="{}">"#, xml_escape(u.name));
+            let _ = writeln!(x, "      <BaseUnit{base}/>");
+            for (dn, f) in u.display {
+                let _ = writeln!(
+                    x,
+                    r#"      <DisplayUnit name="{}" factor="{}"/>"#,
+                    xml_escape(dn),
+                    num(1.0 / f)
+                );
+            }
+            let _ = writeln!(x, "    </Unit>");
+        }
+        let _ = writeln!(x, "  </UnitDefinitions>");
+    }
+    let _ = writeln!(x, "  <LogCategories>");
+    for (n, d) in LOG_CATEGORIES {
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{n}" description="{}"/>"#,
+            xml_escape(d)
+        );
+    }
+    let _ = writeln!(x, "  </LogCategories>");
+    let _ = writeln!(
+        x,
+        r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
+        num(M::STOP_TIME),
+        num(M::STEP_SIZE)
+    );
 }
 
 /// Unit check used by the table tests: every unit named in a table is defined.

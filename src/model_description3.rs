@@ -8,37 +8,10 @@
 #![forbid(unsafe_code)]
 
 use crate::model::Model;
-use crate::model_description::{xml_escape, LOG_CATEGORIES};
+use crate::model_description::{causality, num, variability, xml_escape};
 use crate::simulation::Simulation;
-use crate::units::UNITS;
-use crate::variables::{Causality, Start, Var, Variability};
+use crate::variables::{Causality, Start, Var};
 use std::fmt::Write;
-
-/// Shortest round-trip text of an f64.
-fn num(v: f64) -> String {
-    let s = format!("{v:?}");
-    s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
 
 /// Value references of the variables FMI 3.0 adds after the table.
 pub struct Layout {
@@ -166,56 +139,7 @@ pub fn model_description_fmi3<M: Model>() -> String {
         r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>"#,
         M::NAME
     );
-    let used: Vec<_> = UNITS
-        .iter()
-        .filter(|u| {
-            table.iter().any(|v| v.unit == u.name) || M::STATES.iter().any(|s| s.unit == u.name)
-        })
-        .collect();
-    if !used.is_empty() {
-        let _ = writeln!(x, "  <UnitDefinitions>");
-        for u in used {
-            let mut base = String::new();
-            for (k, e) in [
-                ("kg", u.kg),
-                ("m", u.m),
-                ("s", u.s),
-                ("A", u.a),
-                ("rad", u.rad),
-            ] {
-                if e != 0 {
-                    let _ = write!(base, r#" {k}="{e}""#);
-                }
-            }
-            let _ = writeln!(x, r#"    <Unit name="{}">"#, xml_escape(u.name));
-            let _ = writeln!(x, "      <BaseUnit{base}/>");
-            for (dn, f) in u.display {
-                let _ = writeln!(
-                    x,
-                    r#"      <DisplayUnit name="{}" factor="{}"/>"#,
-                    xml_escape(dn),
-                    num(1.0 / f)
-                );
-            }
-            let _ = writeln!(x, "    </Unit>");
-        }
-        let _ = writeln!(x, "  </UnitDefinitions>");
-    }
-    let _ = writeln!(x, "  <LogCategories>");
-    for (n, d) in LOG_CATEGORIES {
-        let _ = writeln!(
-            x,
-            r#"    <Category name="{n}" description="{}"/>"#,
-            xml_escape(d)
-        );
-    }
-    let _ = writeln!(x, "  </LogCategories>");
-    let _ = writeln!(
-        x,
-        r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
-        num(M::STOP_TIME),
-        num(M::STEP_SIZE)
-    );
+    crate::model_description::units_categories_experiment::<M>(&mut x);
     let _ = writeln!(x, "  <ModelVariables>");
     for v in table {
         variable(&mut x, v);

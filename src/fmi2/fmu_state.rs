@@ -3,7 +3,7 @@
 //! the registry of live handles until fmi2FreeFMUstate.
 
 use super::call::{call, ok, slice, slice_mut};
-use super::instance::{StateBox, STATE_MAGIC};
+use super::instance::{Instance, StateBox, STATE_MAGIC};
 use super::live::{self, Kind};
 use super::types::*;
 use crate::simulation::CallError;
@@ -66,6 +66,128 @@ pub(crate) unsafe fn put_state(
     Ok(())
 }
 
+// The bodies, shared with the FMI 3.0 exports (`crate::fmi3::fmu_state`);
+// `fname` names the exported function in messages.
+
+/// # Safety
+/// `slot` is NULL (refused) or points to a writable state handle.
+pub(crate) unsafe fn get_fmu_state(
+    inst: &mut Instance,
+    fname: &str,
+    slot: *mut fmi2FMUstate,
+) -> Result<fmi2Status, CallError> {
+    if slot.is_null() {
+        return Err(CallError::new(format!("{fname}: FMUstate is NULL")));
+    }
+    let data = inst.slave.get_state()?;
+    // SAFETY: non-NULL, the host's slot
+    unsafe { put_state(slot, inst.slave.model_name(), data) }?;
+    Ok(FMI2_OK)
+}
+
+/// # Safety
+/// Any `state` (registry-checked).
+pub(crate) unsafe fn set_fmu_state(
+    inst: &mut Instance,
+    state: fmi2FMUstate,
+) -> Result<fmi2Status, CallError> {
+    // SAFETY: registry-checked inside
+    let b = unsafe { state_box(state) }?;
+    ok(inst.slave.set_state(b.data.as_ref()))
+}
+
+/// # Safety
+/// `slot` is NULL (refused) or points to a state handle.
+pub(crate) unsafe fn free_fmu_state(
+    fname: &str,
+    slot: *mut fmi2FMUstate,
+) -> Result<fmi2Status, CallError> {
+    if slot.is_null() {
+        return Err(CallError::new(format!("{fname}: FMUstate is NULL")));
+    }
+    // SAFETY: non-NULL, the host's slot
+    let s = unsafe { *slot };
+    if s.is_null() {
+        return Ok(FMI2_OK);
+    }
+    // SAFETY: registry-checked inside
+    let b = unsafe { state_box(s) }?;
+    b.magic = 0;
+    live::remove(Kind::State, s);
+    // SAFETY: a live Box<StateBox> (checked above), out of the registry
+    // now, so freed exactly once; the host's slot is cleared
+    unsafe {
+        drop(Box::from_raw(s as *mut StateBox));
+        *slot = std::ptr::null_mut();
+    }
+    Ok(FMI2_OK)
+}
+
+/// # Safety
+/// `size` is NULL (refused) or writable.
+pub(crate) unsafe fn serialized_size(
+    inst: &mut Instance,
+    fname: &str,
+    state: fmi2FMUstate,
+    size: *mut size_t,
+) -> Result<fmi2Status, CallError> {
+    if size.is_null() {
+        return Err(CallError::new(format!("{fname}: size is NULL")));
+    }
+    // SAFETY: registry-checked inside
+    let b = unsafe { state_box(state) }?;
+    let n = inst.slave.serialize_state(b.data.as_ref())?.len();
+    // SAFETY: non-NULL and writable by the caller's contract
+    unsafe { *size = n };
+    Ok(FMI2_OK)
+}
+
+/// # Safety
+/// `buffer` points to `size` writable bytes.
+pub(crate) unsafe fn serialize(
+    inst: &mut Instance,
+    fname: &str,
+    state: fmi2FMUstate,
+    buffer: *mut u8,
+    size: size_t,
+) -> Result<fmi2Status, CallError> {
+    // SAFETY: registry-checked inside
+    let b = unsafe { state_box(state) }?;
+    let bytes = inst.slave.serialize_state(b.data.as_ref())?;
+    if bytes.len() > size {
+        return Err(CallError::new(format!(
+            "{fname}: buffer of {size} bytes, state needs {}",
+            bytes.len()
+        )));
+    }
+    // SAFETY: at least `bytes.len()` <= `size` writable bytes
+    let out = unsafe { slice_mut(buffer, bytes.len(), "serializedState") }?;
+    out.copy_from_slice(&bytes);
+    Ok(FMI2_OK)
+}
+
+/// # Safety
+/// `bytes` points to `size` bytes (untrusted: checked and decoded with a
+/// limit); `slot` is NULL (refused) or writable.
+pub(crate) unsafe fn deserialize(
+    inst: &mut Instance,
+    fname: &str,
+    bytes: *const u8,
+    size: size_t,
+    slot: *mut fmi2FMUstate,
+) -> Result<fmi2Status, CallError> {
+    if slot.is_null() {
+        return Err(CallError::new(format!("{fname}: FMUstate is NULL")));
+    }
+    // SAFETY: `size` readable bytes by the caller's contract
+    let data = inst
+        .slave
+        .deserialize_state(unsafe { slice(bytes, size, "serializedState") }?)?;
+    // SAFETY: non-NULL, the host's slot
+    unsafe { put_state(slot, inst.slave.model_name(), data) }?;
+    Ok(FMI2_OK)
+}
+
 /// # Safety
 /// `FMUstate` is NULL (refused) or points to a writable `fmi2FMUstate`.
 #[no_mangle]
@@ -73,14 +195,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2GetFMUstate", String::new, |inst| {
-        if FMUstate.is_null() {
-            return Err(CallError::new("fmi2GetFMUstate: FMUstate is NULL"));
-        }
-        let data = inst.slave.get_state()?;
-        // SAFETY: non-NULL, the host's slot
-        unsafe { put_state(FMUstate, inst.slave.model_name(), data) }?;
-        Ok(FMI2_OK)
+    let f = "fmi2GetFMUstate";
+    // SAFETY: the caller's contract, passed on
+    call(c, f, String::new, |inst| unsafe {
+        get_fmu_state(inst, f, FMUstate)
     })
 }
 
@@ -88,10 +206,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 /// Any pointers (registry-checked).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    call(c, "fmi2SetFMUstate", String::new, |inst| {
-        // SAFETY: registry-checked inside
-        let b = unsafe { state_box(FMUstate) }?;
-        ok(inst.slave.set_state(b.data.as_ref()))
+    // SAFETY: registry-checked inside
+    call(c, "fmi2SetFMUstate", String::new, |inst| unsafe {
+        set_fmu_state(inst, FMUstate)
     })
 }
 
@@ -102,26 +219,10 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2FreeFMUstate", String::new, |_inst| {
-        if FMUstate.is_null() {
-            return Err(CallError::new("fmi2FreeFMUstate: FMUstate is NULL"));
-        }
-        // SAFETY: non-NULL, the host's slot
-        let s = unsafe { *FMUstate };
-        if s.is_null() {
-            return Ok(FMI2_OK);
-        }
-        // SAFETY: registry-checked inside
-        let b = unsafe { state_box(s) }?;
-        b.magic = 0;
-        live::remove(Kind::State, s);
-        // SAFETY: a live Box<StateBox> (checked above), out of the registry
-        // now, so freed exactly once; the host's slot is cleared
-        unsafe {
-            drop(Box::from_raw(s as *mut StateBox));
-            *FMUstate = std::ptr::null_mut();
-        }
-        Ok(FMI2_OK)
+    let f = "fmi2FreeFMUstate";
+    // SAFETY: the caller's contract, passed on
+    call(c, f, String::new, |_| unsafe {
+        free_fmu_state(f, FMUstate)
     })
 }
 
@@ -133,16 +234,10 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut size_t,
 ) -> fmi2Status {
-    call(c, "fmi2SerializedFMUstateSize", String::new, |inst| {
-        if size.is_null() {
-            return Err(CallError::new("fmi2SerializedFMUstateSize: size is NULL"));
-        }
-        // SAFETY: registry-checked inside
-        let b = unsafe { state_box(FMUstate) }?;
-        let n = inst.slave.serialize_state(b.data.as_ref())?.len();
-        // SAFETY: non-NULL and writable by the caller's contract
-        unsafe { *size = n };
-        Ok(FMI2_OK)
+    let f = "fmi2SerializedFMUstateSize";
+    // SAFETY: the caller's contract, passed on
+    call(c, f, String::new, |inst| unsafe {
+        serialized_size(inst, f, FMUstate, size)
     })
 }
 
@@ -155,26 +250,14 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: size_t,
 ) -> fmi2Status {
+    let f = "fmi2SerializeFMUstate";
+    let buf = serializedState as *mut u8;
+    // SAFETY: the caller's contract, passed on
     call(
         c,
-        "fmi2SerializeFMUstate",
+        f,
         || format!("size = {size}"),
-        |inst| {
-            // SAFETY: registry-checked inside
-            let b = unsafe { state_box(FMUstate) }?;
-            let bytes = inst.slave.serialize_state(b.data.as_ref())?;
-            if bytes.len() > size {
-                return Err(CallError::new(format!(
-                    "fmi2SerializeFMUstate: buffer of {size} bytes, state needs {}",
-                    bytes.len()
-                )));
-            }
-            // SAFETY: at least `bytes.len()` <= `size` writable bytes
-            let out =
-                unsafe { slice_mut(serializedState as *mut u8, bytes.len(), "serializedState") }?;
-            out.copy_from_slice(&bytes);
-            Ok(FMI2_OK)
-        },
+        |inst| unsafe { serialize(inst, f, FMUstate, buf, size) },
     )
 }
 
@@ -190,21 +273,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: size_t,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    let f = "fmi2DeSerializeFMUstate";
+    let bytes = serializedState as *const u8;
+    // SAFETY: the caller's contract, passed on
     call(
         c,
-        "fmi2DeSerializeFMUstate",
+        f,
         || format!("size = {size}"),
-        |inst| {
-            if FMUstate.is_null() {
-                return Err(CallError::new("fmi2DeSerializeFMUstate: FMUstate is NULL"));
-            }
-            // SAFETY: `size` readable bytes by the caller's contract
-            let bytes = unsafe { slice(serializedState as *const u8, size, "serializedState") }?;
-            let data = inst.slave.deserialize_state(bytes)?;
-            // SAFETY: non-NULL, the host's slot
-            unsafe { put_state(FMUstate, inst.slave.model_name(), data) }?;
-            Ok(FMI2_OK)
-        },
+        |inst| unsafe { deserialize(inst, f, bytes, size, FMUstate) },
     )
 }
 

@@ -141,24 +141,38 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: size_t,
     categories: *const fmi2String,
 ) -> fmi2Status {
+    let f = "fmi2SetDebugLogging";
+    // SAFETY: the caller's contract, passed on
     call(
         c,
-        "fmi2SetDebugLogging",
+        f,
         || format!("{loggingOn}, {nCategories}"),
-        |inst| {
-            // SAFETY: `nCategories` strings by the caller's contract
-            let cats = unsafe { slice(categories, nCategories, "categories") }?;
-            let mut names = Vec::with_capacity(cats.len());
-            for p in cats {
-                // SAFETY: each a NUL-terminated string or NULL
-                match unsafe { opt_str(*p) } {
-                    Some(s) => names.push(s),
-                    None => return Err(CallError::new("fmi2SetDebugLogging: a category is NULL")),
-                }
-            }
-            ok(inst.set_debug_logging(loggingOn != FMI2_FALSE, &names))
-        },
+        |inst| unsafe { debug_logging(inst, f, loggingOn != FMI2_FALSE, nCategories, categories) },
     )
+}
+
+/// The body of fmi2/fmi3SetDebugLogging.
+///
+/// # Safety
+/// `categories` points to `n` NUL-terminated strings (or is NULL with 0).
+pub(crate) unsafe fn debug_logging(
+    inst: &mut Instance,
+    fname: &str,
+    on: bool,
+    n: size_t,
+    categories: *const fmi2String,
+) -> Result<fmi2Status, CallError> {
+    // SAFETY: `n` strings by the caller's contract
+    let cats = unsafe { slice(categories, n, "categories") }?;
+    let mut names = Vec::with_capacity(cats.len());
+    for p in cats {
+        // SAFETY: each a NUL-terminated string or NULL
+        match unsafe { opt_str(*p) } {
+            Some(s) => names.push(s),
+            None => return Err(CallError::new(format!("{fname}: a category is NULL"))),
+        }
+    }
+    ok(inst.set_debug_logging(on, &names))
 }
 
 /// # Safety

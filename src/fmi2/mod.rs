@@ -21,10 +21,10 @@ mod cosim;
 pub(crate) mod fmu_state;
 mod get_set;
 pub(crate) mod instance;
-mod lifecycle;
+pub(crate) mod lifecycle;
 pub(crate) mod live;
 pub mod local;
-mod model_exchange;
+pub(crate) mod model_exchange;
 mod signatures;
 pub mod state_table;
 #[cfg(test)]

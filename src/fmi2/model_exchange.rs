@@ -3,6 +3,7 @@
 //! right-hand side the co-simulation solver uses.
 
 use super::call::{call, ok, slice, slice_mut};
+use super::instance::Instance;
 use super::types::*;
 use crate::simulation::CallError;
 use libc::size_t;
@@ -11,7 +12,7 @@ use libc::size_t;
 ///
 /// # Safety
 /// `out` points to `n` writable elements (NULL allowed with 0).
-unsafe fn write_out(
+pub(crate) unsafe fn write_out(
     out: *mut fmi2Real,
     n: size_t,
     what: &str,
@@ -81,29 +82,46 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    call(c, "fmi2CompletedIntegratorStep", String::new, |inst| {
-        if enterEventMode.is_null() || terminateSimulation.is_null() {
-            return Err(CallError::new(
-                "fmi2CompletedIntegratorStep: enterEventMode or terminateSimulation is NULL",
-            ));
-        }
-        let events = inst.slave.completed_integrator_step()?;
-        inst.events(&events);
-        if let Some(r) = inst.recorder.as_mut() {
-            let t = inst.slave.time();
-            for e in &events {
-                r.event(t, e.message.clone());
-            }
-            // one row per accepted step of the host's integrator
-            inst.record_step(None);
-        }
-        // SAFETY: both non-NULL and writable by the caller's contract
-        unsafe {
-            *enterEventMode = FMI2_FALSE;
-            *terminateSimulation = FMI2_FALSE;
-        }
-        Ok(FMI2_OK)
+    let f = "fmi2CompletedIntegratorStep";
+    // SAFETY: the caller's contract, passed on
+    call(c, f, String::new, |inst| unsafe {
+        completed_step(inst, f, enterEventMode, terminateSimulation)
     })
+}
+
+/// The body of fmi2/fmi3CompletedIntegratorStep: the physical events since
+/// the last step logged and recorded, a recording row, no event requested.
+///
+/// # Safety
+/// The two flags are NULL (refused) or writable, of the interface's
+/// boolean type `B` (fmi2Boolean an int, fmi3Boolean a byte).
+pub(crate) unsafe fn completed_step<B: From<u8>>(
+    inst: &mut Instance,
+    fname: &str,
+    enterEventMode: *mut B,
+    terminateSimulation: *mut B,
+) -> Result<fmi2Status, CallError> {
+    if enterEventMode.is_null() || terminateSimulation.is_null() {
+        return Err(CallError::new(format!(
+            "{fname}: enterEventMode or terminateSimulation is NULL"
+        )));
+    }
+    let events = inst.slave.completed_integrator_step()?;
+    inst.events(&events);
+    if let Some(r) = inst.recorder.as_mut() {
+        let t = inst.slave.time();
+        for e in &events {
+            r.event(t, e.message.clone());
+        }
+        // one row per accepted step of the host's integrator
+        inst.record_step(None);
+    }
+    // SAFETY: both non-NULL and writable by the caller's contract
+    unsafe {
+        *enterEventMode = B::from(0);
+        *terminateSimulation = B::from(0);
+    }
+    Ok(FMI2_OK)
 }
 
 /// # Safety

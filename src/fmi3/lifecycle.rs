@@ -3,12 +3,13 @@
 //! mode, terminate, reset.
 
 use super::types::*;
-use crate::fmi2::call::{call, ok, opt_str, slice};
+use crate::fmi2::call::{call, ok, opt_str};
 use crate::fmi2::instance::{HostLogger, Instance, INSTANCE_MAGIC};
+use crate::fmi2::lifecycle::debug_logging;
 use crate::fmi2::live::{self, Kind as Handle};
 use crate::fmi2::types::{FMI2_ERROR, FMI2_OK};
 use crate::registry;
-use crate::simulation::{CallError, Kind};
+use crate::simulation::Kind;
 use libc::size_t;
 use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -226,23 +227,13 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     nCategories: size_t,
     categories: *const fmi3String,
 ) -> fmi3Status {
+    let f = "fmi3SetDebugLogging";
+    // SAFETY: the caller's contract, passed on
     call(
         instance,
-        "fmi3SetDebugLogging",
+        f,
         || format!("{loggingOn}, {nCategories}"),
-        |inst| {
-            // SAFETY: `nCategories` strings by the caller's contract
-            let cats = unsafe { slice(categories, nCategories, "categories") }?;
-            let mut names = Vec::with_capacity(cats.len());
-            for p in cats {
-                // SAFETY: each a NUL-terminated string or NULL
-                match unsafe { opt_str(*p) } {
-                    Some(s) => names.push(s),
-                    None => return Err(CallError::new("fmi3SetDebugLogging: a category is NULL")),
-                }
-            }
-            ok(inst.set_debug_logging(loggingOn != FMI3_FALSE, &names))
-        },
+        |inst| unsafe { debug_logging(inst, f, loggingOn != FMI3_FALSE, nCategories, categories) },
     )
 }
 

@@ -2,24 +2,11 @@
 //! indicators and time events as FMI 2.0 (`fmi2::model_exchange`).
 
 use super::types::*;
-use crate::fmi2::call::{call, ok, slice, slice_mut};
+use crate::fmi2::call::{call, ok, slice};
+use crate::fmi2::model_exchange::{completed_step, write_out};
 use crate::fmi2::types::FMI2_OK;
 use crate::simulation::CallError;
 use libc::size_t;
-
-/// # Safety
-/// `out` points to `n` writable values.
-unsafe fn write_out(
-    out: *mut f64,
-    n: size_t,
-    what: &str,
-    values: &[f64],
-) -> Result<fmi3Status, CallError> {
-    // SAFETY: `n` writable values by the caller's contract
-    let o = unsafe { slice_mut(out, n, what) }?;
-    o.copy_from_slice(values);
-    Ok(FMI2_OK)
-}
 
 /// # Safety
 /// Each out-parameter is NULL (refused) or writable.
@@ -96,33 +83,11 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     terminateSimulation: *mut fmi3Boolean,
 ) -> fmi3Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    call(
-        instance,
-        "fmi3CompletedIntegratorStep",
-        String::new,
-        |inst| {
-            if enterEventMode.is_null() || terminateSimulation.is_null() {
-                return Err(CallError::new(
-                    "fmi3CompletedIntegratorStep: enterEventMode or terminateSimulation is NULL",
-                ));
-            }
-            let events = inst.slave.completed_integrator_step()?;
-            inst.events(&events);
-            if let Some(r) = inst.recorder.as_mut() {
-                let t = inst.slave.time();
-                for e in &events {
-                    r.event(t, e.message.clone());
-                }
-                inst.record_step(None);
-            }
-            // SAFETY: both non-NULL and writable
-            unsafe {
-                *enterEventMode = FMI3_FALSE;
-                *terminateSimulation = FMI3_FALSE;
-            }
-            Ok(FMI2_OK)
-        },
-    )
+    let f = "fmi3CompletedIntegratorStep";
+    // SAFETY: the caller's contract, passed on
+    call(instance, f, String::new, |inst| unsafe {
+        completed_step(inst, f, enterEventMode, terminateSimulation)
+    })
 }
 
 /// # Safety
