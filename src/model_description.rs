@@ -126,20 +126,7 @@ pub fn model_description<M: Model>() -> String {
         };
         match v.start {
             Start::Real(s) => {
-                let mut attrs = String::new();
-                if !v.unit.is_empty() {
-                    let _ = write!(attrs, r#" unit="{}""#, xml_escape(v.unit));
-                    if !v.display_unit.is_empty() {
-                        let _ = write!(attrs, r#" displayUnit="{}""#, xml_escape(v.display_unit));
-                    }
-                }
-                if let Some(m) = v.min {
-                    let _ = write!(attrs, r#" min="{}""#, num(m));
-                }
-                if let Some(m) = v.max {
-                    let _ = write!(attrs, r#" max="{}""#, num(m));
-                }
-                let _ = writeln!(x, "      <Real{attrs}{}/>", start(num(s)));
+                let _ = writeln!(x, "      <Real{}{}/>", real_attributes(v), start(num(s)));
             }
             Start::Bool(b) => {
                 let _ = writeln!(x, "      <Boolean{}/>", start(b.to_string()));
@@ -312,6 +299,25 @@ pub fn units_categories_experiment<M: Model>(x: &mut String) {
         num(M::STOP_TIME),
         num(M::STEP_SIZE)
     );
+}
+
+/// A Real/Float64 variable's unit, display unit and bounds as XML
+/// attributes (the same in FMI 2.0 and 3.0).
+pub fn real_attributes(v: &Var) -> String {
+    let mut attrs = String::new();
+    if !v.unit.is_empty() {
+        let _ = write!(attrs, r#" unit="{}""#, xml_escape(v.unit));
+        if !v.display_unit.is_empty() {
+            let _ = write!(attrs, r#" displayUnit="{}""#, xml_escape(v.display_unit));
+        }
+    }
+    if let Some(m) = v.min {
+        let _ = write!(attrs, r#" min="{}""#, num(m));
+    }
+    if let Some(m) = v.max {
+        let _ = write!(attrs, r#" max="{}""#, num(m));
+    }
+    attrs
 }
 
 /// Unit check used by the table tests: every unit named in a table is defined.

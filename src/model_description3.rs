@@ -8,7 +8,7 @@
 #![forbid(unsafe_code)]
 
 use crate::model::Model;
-use crate::model_description::{causality, num, variability, xml_escape};
+use crate::model_description::{causality, num, real_attributes, variability, xml_escape};
 use crate::simulation::Simulation;
 use crate::variables::{Causality, Start, Var};
 use std::fmt::Write;
@@ -77,19 +77,7 @@ fn variable(x: &mut String, v: &Var) {
     );
     match v.start {
         Start::Real(s) => {
-            let mut attrs = String::new();
-            if !v.unit.is_empty() {
-                let _ = write!(attrs, r#" unit="{}""#, xml_escape(v.unit));
-                if !v.display_unit.is_empty() {
-                    let _ = write!(attrs, r#" displayUnit="{}""#, xml_escape(v.display_unit));
-                }
-            }
-            if let Some(m) = v.min {
-                let _ = write!(attrs, r#" min="{}""#, num(m));
-            }
-            if let Some(m) = v.max {
-                let _ = write!(attrs, r#" max="{}""#, num(m));
-            }
+            let mut attrs = real_attributes(v);
             if v.has_start() {
                 let _ = write!(attrs, r#" start="{}""#, num(s));
             }

@@ -478,11 +478,23 @@ impl<M: Model> Simulation<M> {
             Self::check_type(*vr, VarType::Real, "fmi2GetReal")?;
         }
         self.refresh_outputs();
+        // the state vector and the derivatives once per call, only if asked for
+        let me: Vec<(usize, bool)> = vrs.iter().filter_map(|v| Self::me_variable(*v)).collect();
+        let states = match (&self.model, me.iter().any(|(_, d)| !d)) {
+            (Some(m), true) => m.continuous_states(),
+            _ => Vec::new(),
+        };
+        let derivatives = match (&self.model, me.iter().any(|(_, d)| *d)) {
+            (Some(m), true) => m.derivatives(&self.store, self.time),
+            _ => Vec::new(),
+        };
+        // before initialisation the states are not computed yet: 0
         Ok(vrs
             .iter()
             .map(|vr| match Self::me_variable(*vr) {
                 None => self.store.real(*vr),
-                Some((k, der)) => self.me_value(k, der),
+                Some((k, false)) => states.get(k).copied().unwrap_or(0.0),
+                Some((k, true)) => derivatives.get(k).copied().unwrap_or(0.0),
             })
             .collect())
     }
@@ -622,20 +634,6 @@ impl<M: Model> Simulation<M> {
             Err(CallError::new(format!(
                 "{fname}: this instance was instantiated for co-simulation; Model Exchange functions need fmuType = fmi2ModelExchange"
             )))
-        }
-    }
-
-    /// State `k` or its derivative, for fmi2GetReal of the ME variables.
-    fn me_value(&self, k: usize, der: bool) -> f64 {
-        match (&self.model, der) {
-            (Some(m), false) => m.continuous_states().get(k).copied().unwrap_or(0.0),
-            (Some(m), true) => m
-                .derivatives(&self.store, self.time)
-                .get(k)
-                .copied()
-                .unwrap_or(0.0),
-            // before initialisation: the states are not computed yet
-            (None, _) => 0.0,
         }
     }
 

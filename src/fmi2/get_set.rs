@@ -64,6 +64,44 @@ unsafe fn setter<T>(
     )
 }
 
+/// The string getter's body (FMI 2.0 and 3.0): the strings stay valid
+/// until the next call (FMI 2.0 §2.1.7).
+pub(crate) fn get_strings(
+    inst: &mut Instance,
+    vrs: &[u32],
+    out: &mut [fmi2String],
+) -> Result<fmi2Status, CallError> {
+    inst.string_buffer = inst
+        .slave
+        .get_string(vrs)?
+        .into_iter()
+        .map(|s| CString::new(s.replace('\0', " ")).unwrap_or_default())
+        .collect();
+    for (o, s) in out.iter_mut().zip(inst.string_buffer.iter()) {
+        *o = s.as_ptr();
+    }
+    Ok(FMI2_OK)
+}
+
+/// The string setter's body (FMI 2.0 and 3.0): a NULL string is refused.
+///
+/// # Safety
+/// Each pointer is NULL or a NUL-terminated string valid for the call.
+pub(crate) unsafe fn set_strings(
+    inst: &mut Instance,
+    fname: &str,
+    vrs: &[u32],
+    values: &[fmi2String],
+) -> Result<fmi2Status, CallError> {
+    let mut vals = Vec::with_capacity(values.len());
+    for p in values {
+        // SAFETY: NULL or NUL-terminated by the caller's contract
+        let s = unsafe { opt_str(*p) };
+        vals.push(s.ok_or_else(|| CallError::new(format!("{fname}: a value is NULL")))?);
+    }
+    ok(inst.slave.set_string(vrs, &vals))
+}
+
 /// No model has Integer variables: any value reference is unknown.
 fn no_integers(fname: &str, model: &str, vrs: &[u32]) -> Result<fmi2Status, CallError> {
     match vrs.first() {
@@ -139,21 +177,7 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut fmi2String,
 ) -> fmi2Status {
     // SAFETY: the caller's contract, passed on
-    unsafe {
-        getter(c, "fmi2GetString", vr, nvr, value, |inst, vrs, out| {
-            // the strings stay valid until the next call (FMI 2.0 §2.1.7)
-            inst.string_buffer = inst
-                .slave
-                .get_string(vrs)?
-                .into_iter()
-                .map(|s| CString::new(s.replace('\0', " ")).unwrap_or_default())
-                .collect();
-            for (o, s) in out.iter_mut().zip(inst.string_buffer.iter()) {
-                *o = s.as_ptr();
-            }
-            Ok(FMI2_OK)
-        })
-    }
+    unsafe { getter(c, "fmi2GetString", vr, nvr, value, get_strings) }
 }
 
 /// # Safety
@@ -240,13 +264,8 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const fmi2String,
 ) -> fmi2Status {
     let body = |inst: &mut Instance, vrs: &[u32], values: &[fmi2String]| {
-        let mut vals = Vec::with_capacity(values.len());
-        for p in values {
-            // SAFETY: each a NUL-terminated string or NULL (refused)
-            let s = unsafe { opt_str(*p) };
-            vals.push(s.ok_or_else(|| CallError::new("fmi2SetString: a value is NULL"))?);
-        }
-        ok(inst.slave.set_string(vrs, &vals))
+        // SAFETY: each a NUL-terminated string or NULL (refused), by the caller's contract
+        unsafe { set_strings(inst, "fmi2SetString", vrs, values) }
     };
     // SAFETY: the caller's contract, passed on
     unsafe { setter(c, "fmi2SetString", vr, nvr, value, body) }

@@ -31,14 +31,29 @@ pub enum HostLogger {
 impl HostLogger {
     /// Send one message to the host, if it gave a logger.
     pub fn send(&self, name: &CString, status: fmi2Status, category: &str, msg: &str) {
+        #[cfg(test)]
+        tests::LOGGED.with(|l| l.borrow_mut().push((status, msg.to_string())));
+        let cat = CString::new(category).unwrap_or_default();
+        let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
         match self {
-            HostLogger::Fmi2(cb) => log_raw(cb, name, status, category, msg),
+            HostLogger::Fmi2(cb) => {
+                let Some(logger) = cb.logger else { return };
+                // "%s" so a '%' in the message is never read as a format directive
+                // SAFETY: the host's logger, called with its declared arguments:
+                // NUL-terminated strings that outlive the call, a format and one string
+                unsafe {
+                    logger(
+                        cb.componentEnvironment,
+                        name.as_ptr(),
+                        status,
+                        cat.as_ptr(),
+                        c"%s".as_ptr(),
+                        text.as_ptr(),
+                    );
+                }
+            }
             HostLogger::Fmi3 { log, env } => {
-                #[cfg(test)]
-                tests::LOGGED.with(|l| l.borrow_mut().push((status, msg.to_string())));
                 let Some(log) = log else { return };
-                let cat = CString::new(category).unwrap_or_default();
-                let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
                 // SAFETY: the host's logger, called with its declared
                 // arguments: strings that outlive the call
                 unsafe { log(*env, status, cat.as_ptr(), text.as_ptr()) };
@@ -74,34 +89,6 @@ pub struct StateBox {
 
 fn category_index(name: &str) -> Option<usize> {
     LOG_CATEGORIES.iter().position(|(n, _)| *n == name)
-}
-
-/// Send one message through the host's logger, if it gave one.
-pub fn log_raw(
-    cb: &fmi2CallbackFunctions,
-    name: &CString,
-    status: fmi2Status,
-    category: &str,
-    msg: &str,
-) {
-    #[cfg(test)]
-    tests::LOGGED.with(|l| l.borrow_mut().push((status, msg.to_string())));
-    let Some(logger) = cb.logger else { return };
-    let cat = CString::new(category).unwrap_or_default();
-    let text = CString::new(msg.replace('\0', " ")).unwrap_or_default();
-    // "%s" so a '%' in the message is never read as a format directive
-    // SAFETY: the host's logger, called with its declared arguments: two
-    // NUL-terminated strings that outlive the call, a format and one string
-    unsafe {
-        logger(
-            cb.componentEnvironment,
-            name.as_ptr(),
-            status,
-            cat.as_ptr(),
-            c"%s".as_ptr(),
-            text.as_ptr(),
-        );
-    }
 }
 
 impl Instance {

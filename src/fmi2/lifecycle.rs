@@ -3,7 +3,7 @@
 //! fmi2SetupExperiment, the initialization mode, fmi2Terminate, fmi2Reset.
 
 use super::call::{call, instance, ok, opt_str, slice};
-use super::instance::{log_raw, HostLogger, Instance, INSTANCE_MAGIC};
+use super::instance::{HostLogger, Instance, INSTANCE_MAGIC};
 use super::live::{self, Kind};
 use super::types::*;
 use crate::registry;
@@ -46,7 +46,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let name = unsafe { opt_str(instanceName) }.unwrap_or_default();
         let c_name = CString::new(name.clone()).unwrap_or_default();
         let fail = |msg: String| {
-            log_raw(&callbacks, &c_name, FMI2_ERROR, "logStatusError", &msg);
+            HostLogger::Fmi2(callbacks).send(&c_name, FMI2_ERROR, "logStatusError", &msg);
             std::ptr::null_mut()
         };
         if name.is_empty() {

@@ -19,7 +19,7 @@
 pub(crate) mod call;
 mod cosim;
 pub(crate) mod fmu_state;
-mod get_set;
+pub(crate) mod get_set;
 pub(crate) mod instance;
 pub(crate) mod lifecycle;
 pub(crate) mod live;

@@ -126,8 +126,7 @@ const MODEL_EXCHANGE_ONLY: &[&str] = &[
 
 /// The interface `fname` belongs to, None for the common functions.
 pub fn interface(fname: &str) -> Option<Kind> {
-    let r = row(fname);
-    let fname: &str = &r;
+    let fname = row(fname);
     if CO_SIMULATION_ONLY.contains(&fname) {
         Some(Kind::CoSimulation)
     } else if MODEL_EXCHANGE_ONLY.contains(&fname) {
@@ -143,9 +142,9 @@ pub fn interface(fname: &str) -> Option<Kind> {
 /// FMI 3.0 functions without one (inquiries, the clock and interval
 /// functions this FMU refuses in their bodies) take the `fmi2FreeInstance`
 /// row: every state but Fatal.
-pub fn row(fname: &str) -> std::borrow::Cow<'_, str> {
+pub fn row(fname: &str) -> &str {
     let Some(rest) = fname.strip_prefix("fmi3") else {
-        return fname.into();
+        return fname;
     };
     let same = match rest {
         "GetFloat64" | "GetFloat32" => "GetReal",
@@ -169,12 +168,12 @@ pub fn row(fname: &str) -> std::borrow::Cow<'_, str> {
         "EnterStepMode" => "DoStep",
         other => other,
     };
-    let two = format!("fmi2{same}");
-    if TABLE.iter().any(|(n, _)| *n == two) {
-        two.into()
-    } else {
-        "fmi2FreeInstance".into()
-    }
+    // the table's own name (no allocation on the call path)
+    TABLE
+        .iter()
+        .map(|(n, _)| *n)
+        .find(|n| n.strip_prefix("fmi2") == Some(same))
+        .unwrap_or("fmi2FreeInstance")
 }
 
 /// The states in which `fname` is allowed (none for a name not in the table).

@@ -9,7 +9,6 @@ use crate::models::feed_axis::FA;
 use crate::models::hydrostatic_guide::G;
 use crate::models::servo_valve::V;
 use crate::registry;
-use std::ffi::CString;
 
 const THREADS: usize = 8;
 const STEPS: usize = 150;
@@ -38,30 +37,12 @@ fn run(model: &'static str, k: usize) -> Vec<u64> {
         .filter(|v| v.var_type() == crate::variables::VarType::Real)
         .map(|v| v.vr)
         .collect();
-    let guid = CString::new((entry.token)()).expect("token");
-    let name = CString::new(format!("{model}{k}")).expect("name");
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
     let (vr, value) = input(model, k);
     let mut values = vec![0.0; reals.len()];
     let mut bits = Vec::with_capacity(STEPS * reals.len());
     // SAFETY: all pointers are live for each call; c is freed once at the end
     unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_COSIMULATION,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            FMI2_FALSE,
-            FMI2_FALSE,
-        );
-        assert!(!c.is_null());
+        let c = super::local::instantiate(model, &format!("{model}{k}")).expect("instantiate");
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
         assert_eq!(fmi2EnterInitializationMode(c), FMI2_OK);
         assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);

@@ -6,12 +6,12 @@
 //! (`model_description3::Layout`).
 
 use super::types::*;
-use crate::fmi2::call::{call, ok, opt_str, slice, slice_mut};
+use crate::fmi2::call::{call, ok, slice, slice_mut};
+use crate::fmi2::get_set::{get_strings, set_strings};
 use crate::fmi2::instance::Instance;
 use crate::fmi2::types::FMI2_OK;
 use crate::simulation::CallError;
 use libc::size_t;
-use std::ffi::CString;
 
 fn scalars(fname: &str, nvr: size_t, n: size_t) -> Result<(), CallError> {
     if nvr == n {
@@ -56,14 +56,34 @@ fn get_float64(inst: &mut Instance, vrs: &[u32]) -> Result<Vec<f64>, CallError> 
         .collect())
 }
 
-/// A type this FMU has no variables of.
-fn none_of(fname: &str, ty: &str, model: &str, vrs: &[u32]) -> Result<fmi3Status, CallError> {
-    match vrs.first() {
-        None => Ok(FMI2_OK),
-        Some(v) => Err(CallError::new(format!(
-            "{fname}: value reference {v}: {model} has no {ty} variables"
-        ))),
-    }
+/// A getter or setter of a type this FMU has no variables of: fine with
+/// no value references, refused by name with any.
+///
+/// # Safety
+/// `vr` points to `nvr` value references (NULL allowed with 0).
+unsafe fn no_such_type(
+    instance: fmi3Instance,
+    fname: &'static str,
+    ty: &'static str,
+    vr: *const fmi3ValueReference,
+    nvr: size_t,
+) -> fmi3Status {
+    call(
+        instance,
+        fname,
+        || format!("nvr = {nvr}"),
+        |inst| {
+            // SAFETY: the caller's contract
+            let vrs = unsafe { slice(vr, nvr, "valueReferences") }?;
+            match vrs.first() {
+                None => Ok(FMI2_OK),
+                Some(v) => Err(CallError::new(format!(
+                    "{fname}: value reference {v}: {} has no {ty} variables",
+                    inst.slave.model_name()
+                ))),
+            }
+        },
+    )
 }
 
 /// # Safety
@@ -192,16 +212,7 @@ pub unsafe extern "C" fn fmi3GetString(
             // SAFETY: see above
             let out = unsafe { slice_mut(values, nValues, "values") }?;
             scalars("fmi3GetString", nValueReferences, nValues)?;
-            inst.string_buffer = inst
-                .slave
-                .get_string(vrs)?
-                .into_iter()
-                .map(|s| CString::new(s.replace('\0', " ")).unwrap_or_default())
-                .collect();
-            for (o, s) in out.iter_mut().zip(inst.string_buffer.iter()) {
-                *o = s.as_ptr();
-            }
-            Ok(FMI2_OK)
+            get_strings(inst, vrs, out)
         },
     )
 }
@@ -226,13 +237,8 @@ pub unsafe extern "C" fn fmi3SetString(
             // SAFETY: see above
             let ptrs = unsafe { slice(values, nValues, "values") }?;
             scalars("fmi3SetString", nValueReferences, nValues)?;
-            let mut vals = Vec::with_capacity(ptrs.len());
-            for p in ptrs {
-                // SAFETY: each a NUL-terminated string or NULL (refused)
-                let s = unsafe { opt_str(*p) };
-                vals.push(s.ok_or_else(|| CallError::new("fmi3SetString: a value is NULL"))?);
-            }
-            ok(inst.slave.set_string(vrs, &vals))
+            // SAFETY: each a NUL-terminated string or NULL (refused)
+            unsafe { set_strings(inst, "fmi3SetString", vrs, ptrs) }
         },
     )
 }
@@ -248,16 +254,16 @@ pub unsafe extern "C" fn fmi3GetFloat32(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3GetFloat32",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetFloat32", "Float32", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetFloat32",
+            "Float32",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -271,16 +277,16 @@ pub unsafe extern "C" fn fmi3SetFloat32(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3SetFloat32",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetFloat32", "Float32", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetFloat32",
+            "Float32",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -294,16 +300,16 @@ pub unsafe extern "C" fn fmi3GetInt8(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3GetInt8",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetInt8", "Int8", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetInt8",
+            "Int8",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -317,16 +323,16 @@ pub unsafe extern "C" fn fmi3SetInt8(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3SetInt8",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetInt8", "Int8", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetInt8",
+            "Int8",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -340,16 +346,16 @@ pub unsafe extern "C" fn fmi3GetUInt8(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3GetUInt8",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetUInt8", "UInt8", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetUInt8",
+            "UInt8",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -363,16 +369,16 @@ pub unsafe extern "C" fn fmi3SetUInt8(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3SetUInt8",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetUInt8", "UInt8", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetUInt8",
+            "UInt8",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -386,16 +392,16 @@ pub unsafe extern "C" fn fmi3GetInt16(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3GetInt16",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetInt16", "Int16", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetInt16",
+            "Int16",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -409,16 +415,16 @@ pub unsafe extern "C" fn fmi3SetInt16(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3SetInt16",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetInt16", "Int16", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetInt16",
+            "Int16",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -432,16 +438,16 @@ pub unsafe extern "C" fn fmi3GetUInt16(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3GetUInt16",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetUInt16", "UInt16", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetUInt16",
+            "UInt16",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -455,16 +461,16 @@ pub unsafe extern "C" fn fmi3SetUInt16(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3SetUInt16",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetUInt16", "UInt16", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetUInt16",
+            "UInt16",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -478,16 +484,16 @@ pub unsafe extern "C" fn fmi3GetInt32(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3GetInt32",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetInt32", "Int32", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetInt32",
+            "Int32",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -501,16 +507,16 @@ pub unsafe extern "C" fn fmi3SetInt32(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3SetInt32",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetInt32", "Int32", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetInt32",
+            "Int32",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -524,16 +530,16 @@ pub unsafe extern "C" fn fmi3GetUInt32(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3GetUInt32",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetUInt32", "UInt32", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetUInt32",
+            "UInt32",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -547,16 +553,16 @@ pub unsafe extern "C" fn fmi3SetUInt32(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3SetUInt32",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetUInt32", "UInt32", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetUInt32",
+            "UInt32",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -570,16 +576,16 @@ pub unsafe extern "C" fn fmi3GetInt64(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3GetInt64",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetInt64", "Int64", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetInt64",
+            "Int64",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -593,16 +599,16 @@ pub unsafe extern "C" fn fmi3SetInt64(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3SetInt64",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetInt64", "Int64", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetInt64",
+            "Int64",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -616,16 +622,16 @@ pub unsafe extern "C" fn fmi3GetUInt64(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3GetUInt64",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetUInt64", "UInt64", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetUInt64",
+            "UInt64",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -639,16 +645,16 @@ pub unsafe extern "C" fn fmi3SetUInt64(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (values, nValues);
-    call(
-        instance,
-        "fmi3SetUInt64",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetUInt64", "UInt64", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetUInt64",
+            "UInt64",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -663,16 +669,16 @@ pub unsafe extern "C" fn fmi3GetBinary(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (valueSizes, values, nValues);
-    call(
-        instance,
-        "fmi3GetBinary",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetBinary", "Binary", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetBinary",
+            "Binary",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -687,16 +693,16 @@ pub unsafe extern "C" fn fmi3SetBinary(
     nValues: size_t,
 ) -> fmi3Status {
     let _ = (valueSizes, values, nValues);
-    call(
-        instance,
-        "fmi3SetBinary",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetBinary", "Binary", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetBinary",
+            "Binary",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -709,16 +715,16 @@ pub unsafe extern "C" fn fmi3GetClock(
     values: *mut fmi3Clock,
 ) -> fmi3Status {
     let _ = values;
-    call(
-        instance,
-        "fmi3GetClock",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3GetClock", "Clock", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3GetClock",
+            "Clock",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }
 
 /// # Safety
@@ -731,14 +737,14 @@ pub unsafe extern "C" fn fmi3SetClock(
     values: *const fmi3Clock,
 ) -> fmi3Status {
     let _ = values;
-    call(
-        instance,
-        "fmi3SetClock",
-        || format!("nvr = {nValueReferences}"),
-        |inst| {
-            // SAFETY: the caller's contract
-            let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
-            none_of("fmi3SetClock", "Clock", inst.slave.model_name(), vrs)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        no_such_type(
+            instance,
+            "fmi3SetClock",
+            "Clock",
+            valueReferences,
+            nValueReferences,
+        )
+    }
 }

@@ -25,57 +25,19 @@ from conftest import FMU_DIR, MA, new_slave
 REPO = pathlib.Path(__file__).resolve().parents[2]
 HOST_C = REPO / "tests" / "c" / "host.c"
 
-FMI2_COMMON = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-]
-FMI2_COSIM = [
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-]
-FMI2_ME = [
-    "fmi2EnterEventMode",
-    "fmi2NewDiscreteStates",
-    "fmi2EnterContinuousTimeMode",
-    "fmi2CompletedIntegratorStep",
-    "fmi2SetTime",
-    "fmi2SetContinuousStates",
-    "fmi2GetDerivatives",
-    "fmi2GetEventIndicators",
-    "fmi2GetContinuousStates",
-    "fmi2GetNominalsOfContinuousStates",
-]
-FMI2_ALL = FMI2_COMMON + FMI2_COSIM + FMI2_ME
+def _official_fmi2_functions():
+    """Every function the FMI 2.0 standard defines (its fmi2…TYPE typedefs in
+    the official fmi2FunctionTypes.h shipped with fmpy): the list the
+    library must export and the C host must check, taken from the standard
+    rather than kept by hand."""
+    import fmpy
+
+    header = pathlib.Path(os.path.dirname(fmpy.__file__)) / "c-code" / "fmi2FunctionTypes.h"
+    names = re.findall(r"typedef\s+[\w\s\*]+?\(?\s*(fmi2\w+)TYPE\s*\)?\s*\(", header.read_text())
+    return sorted(set(names))
+
+
+FMI2_ALL = _official_fmi2_functions()
 
 CFLAGS = ["-std=c11", "-Wall", "-Wextra", "-pedantic", "-Werror"]
 
@@ -264,6 +226,42 @@ def fmpy_reference(servo_md, servo_unzipped, vr):
         s.freeInstance()
 
 
+def fmpy_me_euler(md, unzipdir, vr):
+    """host.c's Model Exchange loop, through fmpy's FMU2Model."""
+    import ctypes
+
+    from fmpy.fmi2 import FMU2Model
+
+    m = FMU2Model(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.modelExchange.modelIdentifier,
+                  instanceName="pyme")
+    m.instantiate()
+    try:
+        m.setupExperiment(startTime=0.0)
+        m.setReal([vr["i_diff"]], [10e-3])
+        m.enterInitializationMode()
+        m.exitInitializationMode()
+        m.newDiscreteStates()
+        m.enterContinuousTimeMode()
+        nx = md.numberOfContinuousStates
+        x, dx = (ctypes.c_double * nx)(), (ctypes.c_double * nx)()
+        t = 0.0
+        for _ in range(1000):
+            m.getContinuousStates(x, nx)
+            m.getDerivatives(dx, nx)
+            for j in range(nx):
+                x[j] += 1e-6 * dx[j]
+            t += 1e-6
+            m.setTime(t)
+            m.setContinuousStates(x, nx)
+            m.completedIntegratorStep()
+        m.enterEventMode()
+        y, q = m.getReal([vr["y_spool"], vr["Q_A"]])
+        m.terminate()
+    finally:
+        m.freeInstance()
+    return y, q
+
+
 def test_c_host_reproduces_fmpy(host_exe, servo_lib, servo_md, servo_unzipped, servo_vr):
     vr = servo_vr
     uri = pathlib.Path(servo_unzipped, "resources").as_uri()
@@ -299,15 +297,14 @@ def test_c_host_reproduces_fmpy(host_exe, servo_lib, servo_md, servo_unzipped, s
         assert y == pytest.approx(yr, rel=1e-9, abs=1e-300), f"step {k}"
         assert q == pytest.approx(qr, rel=1e-9, abs=1e-300), f"step {k}"
     assert [s[1:] for s in steps] == ref, "same binary, same inputs: expected identical numbers"
-    # Model Exchange from the same C host: 1 ms of explicit Euler from the
-    # initial state at 10 mA (the static balance, without the hysteresis
-    # path the co-simulation run took from 0 mA) opens the valve the same
-    # way, to within the iron's hysteresis (the accuracy of ME itself:
-    # test_model_exchange.py)
+    # Model Exchange from the same C host: 1000 explicit Euler steps of 1 µs
+    # through fmi2GetDerivatives / fmi2SetContinuousStates from the initial
+    # state at 10 mA; fmpy's FMU2Model doing the same arithmetic on the same
+    # binary must give the same numbers, bit for bit
     (me,) = [ln.split()[1:] for ln in lines if ln.startswith("me ")]
     y_me, q_me, enter, stop, nominal_y = float(me[0]), float(me[1]), int(me[2]), int(me[3]), float(me[4])
-    assert y_me == pytest.approx(y_ref, rel=0.2)
-    assert q_me == pytest.approx(q_ref, rel=0.2)
+    assert (y_me, q_me) == fmpy_me_euler(servo_md, servo_unzipped, vr)
+    assert y_me > 1e-5, "10 mA opens the valve"
     assert (enter, stop) == (0, 0)
     assert nominal_y == 1e-4
     assert int(me[5]) == 0, "at 10 mA no stop or contact is engaged"

@@ -125,6 +125,10 @@ def test_fmi3_refuses_a_call_in_the_wrong_state_with_the_reason(tmp_path):
     s.enterInitializationMode(startTime=0.0)
     s.exitInitializationMode()
     vr = {v.name: v.valueReference for v in md.modelVariables}
+    # a type the model has no variables of: refused by name
+    with pytest.raises(Exception):
+        s.getInt32([vr["i_diff"]])
+    assert any("fmi3GetInt32" in m and "has no Int32 variables" in m for _, _, m in messages), messages
     s.setFloat64([vr["i_diff"]], [10e-3])
     for k in range(50):
         s.doStep(k * 1e-3, 1e-3)

@@ -132,6 +132,16 @@ pub struct Inputs {
 }
 
 impl Inputs {
+    /// The inputs as set, starting at `t`, without ramps (Model Exchange,
+    /// where the host's solver interpolates; a co-simulation step adds the
+    /// ramps of w_guide and x_table).
+    pub fn held_at(s: &Store, t: f64) -> Self {
+        Inputs {
+            t0: t,
+            ..Self::from_store(s)
+        }
+    }
+
     pub fn from_store(s: &Store) -> Self {
         let r = |v: G| s.real(v as u32);
         Inputs {
@@ -376,15 +386,13 @@ impl Model for HydrostaticGuide {
 
     fn derivatives(&self, store: &Store, t: f64) -> Vec<f64> {
         // inputs as set at t (no ramp: the host's solver interpolates)
-        let mut u = Inputs::from_store(store);
-        u.t0 = t;
+        let u = Inputs::held_at(store, t);
         let ode = GuideOde { p: &self.params, u };
         ode.rhs(t, &self.state()).as_slice().to_vec()
     }
 
     fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>) {
-        let mut u = Inputs::from_store(store);
-        u.t0 = t;
+        let u = Inputs::held_at(store, t);
         self.report_events(&u, t, events);
     }
 
@@ -401,8 +409,7 @@ impl Model for HydrostaticGuide {
     fn event_indicators(&self, store: &Store, t: f64) -> Vec<f64> {
         let p = &self.params;
         let x = &self.x;
-        let mut u = Inputs::from_store(store);
-        u.t0 = t;
+        let u = Inputs::held_at(store, t);
         let hf = film(p, &u, x[0], t);
         vec![
             hf - H_CONTACT,
@@ -422,8 +429,7 @@ impl Model for HydrostaticGuide {
         h: f64,
         events: &mut Vec<Event>,
     ) -> Result<(), String> {
-        let mut u = Inputs::from_store(store);
-        u.t0 = t;
+        let mut u = Inputs::held_at(store, t);
         u.w_rate = store.input_rate(G::w_guide as u32, self.w_prev, t, self.params.extrapolate_w);
         self.w_prev = Some((t, u.w_guide));
         u.x_rate = store.input_rate(G::x_table as u32, self.x_prev, t, true);
