@@ -2,6 +2,8 @@
 
 #![forbid(unsafe_code)]
 
+use crate::autodiff::Real;
+
 /// Signed square root with a finite slope at zero: exactly `sgn(dp)·√|dp|`
 /// for |dp| ≥ `delta`, and the odd cubic √δ·(5z − z³)/4 (z = dp/δ) inside,
 /// which matches value and slope at |dp| = δ (C¹) and has the finite slope
@@ -9,13 +11,13 @@
 /// continuous and the solver's Jacobian stays finite at Δp = 0, while the law
 /// is the paper's exact √Δp in every normal operating condition.
 #[inline]
-pub fn signed_sqrt_reg(dp: f64, delta: f64) -> f64 {
+pub fn signed_sqrt_reg<T: Real>(dp: T, delta: f64) -> T {
     let a = dp.abs();
-    if a >= delta {
-        dp.signum() * a.sqrt()
+    if a.re() >= delta {
+        a.sqrt() * dp.signum()
     } else {
         let z = dp / delta;
-        delta.sqrt() * (5.0 * z - z * z * z) * 0.25
+        (z * 5.0 - z * z * z) * delta.sqrt() * 0.25
     }
 }
 
@@ -33,30 +35,30 @@ pub fn signed_sqrt_reg_deriv(dp: f64, delta: f64) -> f64 {
 
 /// Turbulent orifice: Q = cd·area·√(2Δp/ρ), sign of Δp, regularised.
 #[inline]
-pub fn orifice_flow(cd_area: f64, dp: f64, rho: f64, delta: f64) -> f64 {
+pub fn orifice_flow<T: Real>(cd_area: T, dp: T, rho: f64, delta: f64) -> T {
     cd_area * (2.0 / rho).sqrt() * signed_sqrt_reg(dp, delta)
 }
 
 /// Smooth positive part: ½(u + √(u² + c²)); → max(u, 0) for |u| ≫ c, c/2 at u = 0.
 /// Models a metering edge whose radial clearance `c` leaves a leakage path when closed.
 #[inline]
-pub fn smooth_opening(u: f64, c: f64) -> f64 {
-    0.5 * (u + (u * u + c * c).sqrt())
+pub fn smooth_opening<T: Real>(u: T, c: f64) -> T {
+    (u + (u * u + c * c).sqrt()) * 0.5
 }
 
 /// Conductance of viscous radial flow between parallel discs (annular land,
 /// outer radius `r_out`, inner `r_in`, gap `h`, viscosity `eta`):
 /// Q = G·Δp, G = π h³ / (6 η ln(r_out/r_in)).
 #[inline]
-pub fn radial_slit_conductance(h: f64, eta: f64, r_out: f64, r_in: f64) -> f64 {
-    std::f64::consts::PI * h * h * h / (6.0 * eta * (r_out / r_in).ln())
+pub fn radial_slit_conductance<T: Real>(h: T, eta: f64, r_out: f64, r_in: f64) -> T {
+    h * std::f64::consts::PI * h * h / (6.0 * eta * (r_out / r_in).ln())
 }
 
 /// Rate of a pressure state at or below the vacuum floor: it cannot fall further.
 #[inline]
-pub fn floored_rate(state: f64, rate: f64) -> f64 {
-    if state <= crate::units::P_VACUUM && rate < 0.0 {
-        0.0
+pub fn floored_rate<T: Real>(state: T, rate: T) -> T {
+    if state.re() <= crate::units::P_VACUUM && rate.re() < 0.0 {
+        T::cst(0.0)
     } else {
         rate
     }
@@ -65,24 +67,24 @@ pub fn floored_rate(state: f64, rate: f64) -> f64 {
 /// One-sided end stop beyond ±`y_stop`: spring `k` plus critical damping for
 /// mass `m`; a contact can push, never pull. 0 off the stops.
 #[inline]
-pub fn end_stop_force(y: f64, v: f64, y_stop: f64, k: f64, m: f64) -> f64 {
+pub fn end_stop_force<T: Real>(y: T, v: T, y_stop: f64, k: f64, m: f64) -> T {
     let pen = y.abs() - y_stop;
-    if pen <= 0.0 {
-        return 0.0;
+    if pen.re() <= 0.0 {
+        return T::cst(0.0);
     }
     let c = 2.0 * (k * m).sqrt();
-    let f = -y.signum() * k * pen - c * v;
-    if y > 0.0 {
-        f.min(0.0)
+    let f = pen * (-y.signum() * k) - v * c;
+    if y.re() > 0.0 {
+        f.min_c(0.0)
     } else {
-        f.max(0.0)
+        f.max_c(0.0)
     }
 }
 
 /// Pressure build-up in a chamber: dp/dt = β/V · (net inflow).
 #[inline]
-pub fn chamber_pressure_rate(bulk_modulus: f64, volume: f64, net_inflow: f64) -> f64 {
-    bulk_modulus / volume * net_inflow
+pub fn chamber_pressure_rate<T: Real>(bulk_modulus: f64, volume: T, net_inflow: T) -> T {
+    T::cst(bulk_modulus) / volume * net_inflow
 }
 
 #[cfg(test)]
@@ -159,9 +161,19 @@ mod tests {
 /// (`Law::Laminar(g)`: g·(p − pt)) restriction, with `q_out` leaving the node
 /// by displacement (incompressible continuity: inflow − drain = q_out).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Drain {
-    Turbulent(f64),
-    Laminar(f64),
+pub enum Drain<T = f64> {
+    Turbulent(T),
+    Laminar(T),
+}
+
+impl<T: Real> Drain<T> {
+    /// The law with the value of its coefficient.
+    pub fn re(self) -> Drain {
+        match self {
+            Drain::Turbulent(k) => Drain::Turbulent(k.re()),
+            Drain::Laminar(g) => Drain::Laminar(g.re()),
+        }
+    }
 }
 
 /// Pressure of such a node, and whether it was clamped at `p_floor`
@@ -258,6 +270,44 @@ pub fn node_pressure(
     } else {
         (p, false)
     }
+}
+
+/// [`node_pressure`] in any scalar: solved in `f64`, the tangent from the
+/// implicit-function theorem on the continuity residual (exact for the
+/// unclamped root; a clamped node is at the constant floor).
+#[inline]
+pub fn node_pressure_in<T: Real>(
+    ka: T,
+    drain: Drain<T>,
+    ps: T,
+    pt: T,
+    q_out: T,
+    delta: f64,
+    p_floor: f64,
+) -> (T, bool) {
+    let (p, clamped) = node_pressure(
+        ka.re(),
+        drain.re(),
+        ps.re(),
+        pt.re(),
+        q_out.re(),
+        delta,
+        p_floor,
+    );
+    if !T::DIFFERENTIATES || clamped {
+        return (T::cst(p), clamped);
+    }
+    let pc = T::cst(p);
+    let (drain_q, drain_slope) = match drain {
+        Drain::Turbulent(kb) => (
+            kb * signed_sqrt_reg(pc - pt, delta),
+            kb.re() * signed_sqrt_reg_deriv(p - pt.re(), delta),
+        ),
+        Drain::Laminar(g) => (g * (pc - pt), g.re()),
+    };
+    let residual = ka * signed_sqrt_reg(ps - pc, delta) - drain_q - q_out;
+    let slope = -ka.re() * signed_sqrt_reg_deriv(ps.re() - p, delta) - drain_slope;
+    (T::implicit(p, residual, slope), false)
 }
 
 #[cfg(test)]

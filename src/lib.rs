@@ -18,6 +18,7 @@
 // own file (`#![forbid(unsafe_code)]`, which no inner `allow` can lift).
 #![deny(unsafe_code)]
 
+pub mod autodiff;
 pub mod fmi2;
 pub mod fmi3;
 pub mod hydraulics;

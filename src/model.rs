@@ -2,6 +2,7 @@
 
 #![forbid(unsafe_code)]
 
+use crate::autodiff::Real;
 use crate::solver::SolverStats;
 use crate::variables::{Store, Value, Var};
 use serde::{de::DeserializeOwned, Serialize};
@@ -132,7 +133,37 @@ pub trait Model: Sized + Clone + Serialize + DeserializeOwned + Send + 'static {
     /// The state derivatives at `t` for the current state and the inputs in
     /// `store`, held as set (the host's solver does the interpolating): the
     /// same right-hand side the co-simulation solver integrates.
-    fn derivatives(&self, store: &Store, t: f64) -> Vec<f64>;
+    fn derivatives(&self, store: &Store, t: f64) -> Vec<f64> {
+        self.derivatives_in(store, t, &self.continuous_states(), &|vr| store.real(vr))
+    }
+
+    /// The state derivatives at `t` for the state `x` and the real inputs
+    /// `input(value reference)` (parameters from `store`), in any scalar:
+    /// with `f64` the values of [`Model::derivatives`], with
+    /// [`crate::autodiff::Dual`] numbers also their exact partial
+    /// derivatives with respect to whatever the tangents of `x` and the
+    /// inputs are seeded with.
+    fn derivatives_in<T: Real>(
+        &self,
+        store: &Store,
+        t: f64,
+        x: &[T],
+        input: &dyn Fn(u32) -> T,
+    ) -> Vec<T>;
+
+    /// The outputs that depend on the state and the inputs (every
+    /// `causality="output"` variable but the model's calculated constants),
+    /// each passed to `out(value reference, value)`, for the state `x` and
+    /// the inputs `input(value reference)`, in any scalar — with `f64` the
+    /// values [`Model::write_outputs`] writes.
+    fn outputs_in<T: Real>(
+        &self,
+        store: &Store,
+        t: f64,
+        x: &[T],
+        input: &dyn Fn(u32) -> T,
+        out: &mut dyn FnMut(u32, T),
+    );
 
     /// The next time event strictly after `t` (a switch of a built-in time
     /// function), if any.

@@ -13,6 +13,7 @@
 
 use super::params::AxisParams;
 use super::variables::FA;
+use crate::autodiff::Real;
 use crate::variables::Store;
 
 /// The loop gains, tunable during the run (read at every communication point).
@@ -35,19 +36,19 @@ impl Gains {
 
 /// The controller output: the current and whether it is limited.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Command {
+pub struct Command<T = f64> {
     /// Valve current [A], within ±i_max.
-    pub i: f64,
+    pub i: T,
     /// The unlimited demand exceeded ±i_max.
     pub saturated: bool,
 }
 
 /// The current command for reference (x_ref, v_ref) and table position x.
 #[inline]
-pub fn current(p: &AxisParams, g: &Gains, x_ref: f64, v_ref: f64, x: f64) -> Command {
-    let demand = (g.k_v * (x_ref - x) + g.ff * v_ref) / p.k_q;
+pub fn current<T: Real>(p: &AxisParams, g: &Gains, x_ref: T, v_ref: f64, x: T) -> Command<T> {
+    let demand = ((x_ref - x) * g.k_v + g.ff * v_ref) / p.k_q;
     Command {
-        i: demand.clamp(-p.i_max, p.i_max),
-        saturated: demand.abs() > p.i_max,
+        i: demand.clamp_c(-p.i_max, p.i_max),
+        saturated: demand.re().abs() > p.i_max,
     }
 }

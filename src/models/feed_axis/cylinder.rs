@@ -6,6 +6,7 @@
 
 use super::params::AxisParams;
 use super::variables::P_VACUUM;
+use crate::autodiff::Real;
 
 /// A chamber volume never falls below this fraction of its dead volume
 /// (reached only by a trial state far beyond an end stop; keeps β/V finite).
@@ -13,22 +14,22 @@ const V_MIN_FRACTION: f64 = 1e-3;
 
 /// Chamber volumes V_A = V_A0 + A_A·x, V_B = V_B0 + A_B·(L − x) [m³].
 #[inline]
-pub fn volumes(p: &AxisParams, x: f64) -> (f64, f64) {
-    let va = p.v_a0 + p.a_a * x;
-    let vb = p.v_b0 + p.a_b * (p.stroke - x);
+pub fn volumes<T: Real>(p: &AxisParams, x: T) -> (T, T) {
+    let va = x * p.a_a + p.v_a0;
+    let vb = (T::cst(p.stroke) - x) * p.a_b + p.v_b0;
     (
-        va.max(V_MIN_FRACTION * p.v_a0),
-        vb.max(V_MIN_FRACTION * p.v_b0),
+        va.max_c(V_MIN_FRACTION * p.v_a0),
+        vb.max_c(V_MIN_FRACTION * p.v_b0),
     )
 }
 
 /// Chamber pressures limited at absolute vacuum: (p_A, p_B, cavitating).
 #[inline]
-pub fn clamped_pressures(pa: f64, pb: f64) -> (f64, f64, bool) {
+pub fn clamped_pressures<T: Real>(pa: T, pb: T) -> (T, T, bool) {
     (
-        pa.max(P_VACUUM),
-        pb.max(P_VACUUM),
-        pa <= P_VACUUM || pb <= P_VACUUM,
+        pa.max_c(P_VACUUM),
+        pb.max_c(P_VACUUM),
+        pa.re() <= P_VACUUM || pb.re() <= P_VACUUM,
     )
 }
 
@@ -36,8 +37,8 @@ pub fn clamped_pressures(pa: f64, pb: f64) -> (f64, f64, bool) {
 /// external Q_LeA = C_e·p_A, Q_LeB = C_e·p_B to tank (laminar gaps,
 /// Hagen–Poiseuille: flow proportional to the pressure difference).
 #[inline]
-pub fn leakages(p: &AxisParams, pa: f64, pb: f64) -> (f64, f64, f64) {
-    (p.c_i * (pa - pb), p.c_e * pa, p.c_e * pb)
+pub fn leakages<T: Real>(p: &AxisParams, pa: T, pb: T) -> (T, T, T) {
+    ((pa - pb) * p.c_i, pa * p.c_e, pb * p.c_e)
 }
 
 /// Pressure rates from continuity with oil compressibility (V/β·ṗ = net inflow):
@@ -50,22 +51,22 @@ pub fn leakages(p: &AxisParams, pa: f64, pb: f64) -> (f64, f64, f64) {
 /// A chamber at absolute vacuum cannot fall further (cavitation: the oil
 /// releases vapour and air instead).
 #[inline]
-pub fn pressure_rates(
+pub fn pressure_rates<T: Real>(
     p: &AxisParams,
-    x: f64,
-    v: f64,
-    pa_state: f64,
-    pb_state: f64,
-    q_a: f64,
-    q_b: f64,
-) -> (f64, f64) {
+    x: T,
+    v: T,
+    pa_state: T,
+    pb_state: T,
+    q_a: T,
+    q_b: T,
+) -> (T, T) {
     let (pa, pb, _) = clamped_pressures(pa_state, pb_state);
     let (va, vb) = volumes(p, x);
     let (q_li, q_lea, q_leb) = leakages(p, pa, pb);
     let rate_a =
-        crate::hydraulics::chamber_pressure_rate(p.beta, va, q_a - p.a_a * v - q_li - q_lea);
+        crate::hydraulics::chamber_pressure_rate(p.beta, va, q_a - v * p.a_a - q_li - q_lea);
     let rate_b =
-        crate::hydraulics::chamber_pressure_rate(p.beta, vb, q_b + p.a_b * v + q_li - q_leb);
+        crate::hydraulics::chamber_pressure_rate(p.beta, vb, q_b + v * p.a_b + q_li - q_leb);
     use crate::hydraulics::floored_rate;
     (
         floored_rate(pa_state, rate_a),
@@ -75,21 +76,21 @@ pub fn pressure_rates(
 
 /// Net hydraulic force on the piston towards +x: p_A·A_A − p_B·A_B [N].
 #[inline]
-pub fn hydraulic_force(p: &AxisParams, pa: f64, pb: f64) -> f64 {
+pub fn hydraulic_force<T: Real>(p: &AxisParams, pa: T, pb: T) -> T {
     pa * p.a_a - pb * p.a_b
 }
 
 /// End-stop contact force [N]: a stiff spring with critical damping that only
 /// pushes (never pulls) the piston back inside [0, L].
 #[inline]
-pub fn stop_force(p: &AxisParams, x: f64, v: f64) -> f64 {
+pub fn stop_force<T: Real>(p: &AxisParams, x: T, v: T) -> T {
     let c = p.stop_damping();
-    if x < 0.0 {
-        (-p.k_stop * x - c * v).max(0.0)
-    } else if x > p.stroke {
-        (-p.k_stop * (x - p.stroke) - c * v).min(0.0)
+    if x.re() < 0.0 {
+        (x * (-p.k_stop) - v * c).max_c(0.0)
+    } else if x.re() > p.stroke {
+        ((x - p.stroke) * (-p.k_stop) - v * c).min_c(0.0)
     } else {
-        0.0
+        T::cst(0.0)
     }
 }
 
@@ -97,19 +98,19 @@ pub fn stop_force(p: &AxisParams, x: f64, v: f64) -> f64 {
 /// η·A_film·v/h_film plus the seals' Coulomb/Stribeck term
 /// (F_c + F_s·exp(−(v/v_s)²))·tanh(v/v_creep).
 #[inline]
-pub fn friction_force(p: &AxisParams, v: f64) -> f64 {
-    let film = p.film_damping() * v;
+pub fn friction_force<T: Real>(p: &AxisParams, v: T) -> T {
+    let film = v * p.film_damping();
     if p.f_coulomb == 0.0 && p.f_stribeck == 0.0 {
         return film;
     }
     let s = v / p.v_stribeck;
-    film + (p.f_coulomb + p.f_stribeck * (-s * s).exp()) * (v / p.v_creep).tanh()
+    film + ((-s * s).exp() * p.f_stribeck + p.f_coulomb) * (v / p.v_creep).tanh()
 }
 
 /// Newton's law for the moving mass:
 /// M·ẍ = p_A·A_A − p_B·A_B − F_friction − F_cut + F_stop.
 #[inline]
-pub fn acceleration(p: &AxisParams, x: f64, v: f64, pa: f64, pb: f64, f_cut: f64) -> f64 {
+pub fn acceleration<T: Real>(p: &AxisParams, x: T, v: T, pa: T, pb: T, f_cut: T) -> T {
     (hydraulic_force(p, pa, pb) - friction_force(p, v) - f_cut + stop_force(p, x, v)) / p.mass
 }
 

@@ -15,6 +15,7 @@ pub mod params;
 pub mod profile;
 pub mod variables;
 
+use crate::autodiff::{self, Real};
 use crate::model::StateVar;
 use crate::model::{Event, Model};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
@@ -75,16 +76,23 @@ const CAVITATION_RELEASE: f64 = 1e3;
 
 /// Inputs held constant over a communication step.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Inputs {
-    pub x_cmd: f64,
-    pub q_a: f64,
-    pub q_b: f64,
-    pub f_cut: f64,
+pub struct Inputs<T = f64> {
+    pub x_cmd: T,
+    pub q_a: T,
+    pub q_b: T,
+    pub f_cut: T,
 }
 
 impl Inputs {
     pub fn from_store(s: &Store) -> Self {
-        let r = |v: FA| s.real(v as u32);
+        Self::read(&|vr| s.real(vr))
+    }
+}
+
+impl<T: Real> Inputs<T> {
+    /// The inputs `input(vr)` (values, or values with tangents).
+    pub fn read(input: &dyn Fn(u32) -> T) -> Self {
+        let r = |v: FA| input(v as u32);
         Inputs {
             x_cmd: r(FA::x_cmd),
             q_a: r(FA::Q_A),
@@ -100,19 +108,25 @@ pub struct AxisOde<'a> {
     pub u: Inputs,
 }
 
+/// The right-hand side (the cut force in `u` already includes the built-in
+/// step), in any scalar.
+#[inline]
+pub fn rhs<T: Real>(p: &AxisParams, u: &Inputs<T>, s: &[T; N]) -> [T; N] {
+    let (x, v) = (s[0], s[1]);
+    let (pa, pb, _) = cylinder::clamped_pressures(s[2], s[3]);
+    let (dpa, dpb) = cylinder::pressure_rates(p, x, v, s[2], s[3], u.q_a, u.q_b);
+    [
+        v,
+        cylinder::acceleration(p, x, v, pa, pb, u.f_cut),
+        dpa,
+        dpb,
+    ]
+}
+
 impl OdeSystem<N> for AxisOde<'_> {
     #[inline]
     fn rhs(&self, _t: f64, s: &State) -> State {
-        let (p, u) = (self.p, &self.u);
-        let (x, v) = (s[0], s[1]);
-        let (pa, pb, _) = cylinder::clamped_pressures(s[2], s[3]);
-        let (dpa, dpb) = cylinder::pressure_rates(p, x, v, s[2], s[3], u.q_a, u.q_b);
-        State::new(
-            v,
-            cylinder::acceleration(p, x, v, pa, pb, u.f_cut),
-            dpa,
-            dpb,
-        )
+        State::from(rhs(self.p, &self.u, &(*s).into()))
     }
 }
 
@@ -140,10 +154,6 @@ pub struct FeedAxis {
 }
 
 impl FeedAxis {
-    pub fn state(&self) -> State {
-        State::from_column_slice(&self.x)
-    }
-
     fn options(&self) -> SolverOptions<N> {
         SolverOptions::scaled(self.params.rel_tol, STATE_SCALE, 1e-3)
     }
@@ -170,13 +180,51 @@ impl FeedAxis {
     /// with its rate (the host's derivative, else the slope since the start
     /// of the last step, else 0).
     pub fn reference(&self, store: &Store, t: f64) -> Sample {
+        let (x, v) = self.reference_in(store, t, store.real(FA::x_cmd as u32));
+        Sample { x, v, a: 0.0 }
+    }
+
+    /// The reference position (in any scalar: `x_cmd` is an input) and rate.
+    fn reference_in<T: Real>(&self, store: &Store, t: f64, x_cmd: T) -> (T, f64) {
         if self.params.use_profile {
-            return self.profile.sample(t);
+            let s = self.profile.sample(t);
+            return (T::cst(s.x), s.v);
         }
         let vr = FA::x_cmd as u32;
-        let x = store.real(vr);
-        let v = store.input_rate(vr, self.cmd_prev, t, true);
-        Sample { x, v, a: 0.0 }
+        (x_cmd, store.input_rate(vr, self.cmd_prev, t, true))
+    }
+
+    /// Every output that depends on the state and the inputs, in any scalar.
+    fn outputs<T: Real>(
+        &self,
+        store: &Store,
+        t: f64,
+        s: &[T; N],
+        u: &Inputs<T>,
+        set: &mut dyn FnMut(FA, T),
+    ) {
+        let p = &self.params;
+        let g = Gains::from_store(store);
+        let (x, v) = (s[0], s[1]);
+        let (pa, pb, _) = cylinder::clamped_pressures(s[2], s[3]);
+        let (x_ref, v_ref) = self.reference_in(store, t, u.x_cmd);
+        let cmd = controller::current(p, &g, x_ref, v_ref, x);
+        let f_cut = p.cut_force(u.f_cut, t);
+        set(FA::i_cmd, cmd.i);
+        set(FA::p_A, pa);
+        set(FA::p_B, pb);
+        set(FA::x_table, x);
+        set(FA::v_table, v);
+        set(FA::following_error, x_ref - x);
+        set(FA::x_ref, x_ref);
+        set(FA::v_ref, T::cst(v_ref));
+        set(
+            FA::F_normal,
+            f_cut * p.cut_normal_ratio + (p.mass * G0 + p.f_normal_extra),
+        );
+        set(FA::F_cut_total, f_cut);
+        set(FA::F_friction, cylinder::friction_force(p, v));
+        set(FA::F_stop, cylinder::stop_force(p, x, v));
     }
 }
 
@@ -240,9 +288,7 @@ impl Model for FeedAxis {
         params.validate()?;
         let mut u = Inputs::from_store(store);
         u.f_cut = params.cut_force(u.f_cut, start_time);
-        let x = Self::initial_state(&params, &u);
-        let mut arr = [0.0; N];
-        arr.copy_from_slice(x.as_slice());
+        let arr: [f64; N] = Self::initial_state(&params, &u).into();
         Ok(FeedAxis {
             profile: Trapezoid::new(
                 params.x0,
@@ -270,11 +316,30 @@ impl Model for FeedAxis {
         self.x.copy_from_slice(x);
     }
 
-    fn derivatives(&self, store: &Store, t: f64) -> Vec<f64> {
-        let mut u = Inputs::from_store(store);
+    fn derivatives_in<T: Real>(
+        &self,
+        _store: &Store,
+        t: f64,
+        x: &[T],
+        input: &dyn Fn(u32) -> T,
+    ) -> Vec<T> {
+        let mut u = Inputs::read(input);
         u.f_cut = self.params.cut_force(u.f_cut, t);
-        let ode = AxisOde { p: &self.params, u };
-        ode.rhs(t, &self.state()).as_slice().to_vec()
+        rhs(&self.params, &u, &autodiff::array(x)).to_vec()
+    }
+
+    fn outputs_in<T: Real>(
+        &self,
+        store: &Store,
+        t: f64,
+        x: &[T],
+        input: &dyn Fn(u32) -> T,
+        out: &mut dyn FnMut(u32, T),
+    ) {
+        let u = Inputs::read(input);
+        self.outputs(store, t, &autodiff::array(x), &u, &mut |v, value| {
+            out(v as u32, value)
+        });
     }
 
     /// The built-in cut switches at t_cut_step: a time event.
@@ -332,32 +397,16 @@ impl Model for FeedAxis {
     }
 
     fn write_outputs(&self, store: &mut Store, t: f64) {
-        let p = &self.params;
         let u = Inputs::from_store(store);
-        let g = Gains::from_store(store);
-        let s = self.state();
-        let (x, v) = (s[0], s[1]);
-        let (pa, pb, _) = cylinder::clamped_pressures(s[2], s[3]);
-        let r = self.reference(store, t);
-        let cmd = controller::current(p, &g, r.x, r.v, x);
-        let mut set = |var: FA, value: f64| store.set_real(var as u32, value);
-        set(FA::lin_f_h, self.theory.0);
-        set(FA::lin_zeta_h, self.theory.1);
-        set(FA::i_cmd, cmd.i);
-        set(FA::p_A, pa);
-        set(FA::p_B, pb);
-        set(FA::x_table, x);
-        set(FA::v_table, v);
-        set(FA::following_error, r.x - x);
-        set(FA::x_ref, r.x);
-        set(FA::v_ref, r.v);
-        set(
-            FA::F_normal,
-            p.mass * G0 + p.f_normal_extra + p.cut_normal_ratio * p.cut_force(u.f_cut, t),
-        );
-        set(FA::F_cut_total, p.cut_force(u.f_cut, t));
-        set(FA::F_friction, cylinder::friction_force(p, v));
-        set(FA::F_stop, cylinder::stop_force(p, x, v));
+        let mut values = Vec::with_capacity(16);
+        self.outputs(store, t, &self.x, &u, &mut |v, value| {
+            values.push((v, value))
+        });
+        for (v, value) in values {
+            store.set_real(v as u32, value);
+        }
+        store.set_real(FA::lin_f_h as u32, self.theory.0);
+        store.set_real(FA::lin_zeta_h as u32, self.theory.1);
     }
 
     fn solver_stats(&self) -> SolverStats {
@@ -368,7 +417,7 @@ impl Model for FeedAxis {
 impl FeedAxis {
     fn report_events(&mut self, store: &Store, t: f64, events: &mut Vec<Event>) {
         let p = self.params;
-        let s = self.state();
+        let s = self.x;
         let (x, v) = (s[0], s[1]);
         let f_stop = cylinder::stop_force(&p, x, v);
         let stops = [

@@ -92,7 +92,7 @@ impl AxisParams {
     }
 
     /// The cutting force at `t`: the input plus the built-in step once on.
-    pub fn cut_force(&self, f_cut_input: f64, t: f64) -> f64 {
+    pub fn cut_force<T: crate::autodiff::Real>(&self, f_cut_input: T, t: f64) -> T {
         if self.f_cut_step != 0.0 && t >= self.t_cut_step - self.cut_eps() {
             f_cut_input + self.f_cut_step
         } else {

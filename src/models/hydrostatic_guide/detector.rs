@@ -4,7 +4,8 @@
 
 use super::params::GuideParams;
 use super::variables::P_VACUUM;
-use crate::hydraulics::{node_pressure, Drain};
+use crate::autodiff::{Dual, Real};
+use crate::hydraulics::{node_pressure_in, Drain};
 use std::f64::consts::PI;
 
 /// Regularisation band of the √Δp laws [Pa].
@@ -28,27 +29,27 @@ pub fn k_restrictor_2p(p: &GuideParams) -> f64 {
 }
 
 /// Orifice ① flow Q1 = k·√(Ps − P2), eq. (1) (regularised near zero Δp).
-pub fn q_orifice_1(p: &GuideParams, ps: f64, p2: f64) -> f64 {
-    k_orifice_1(p) * crate::hydraulics::signed_sqrt_reg(ps - p2, DP_REG)
+pub fn q_orifice_1<T: Real>(p: &GuideParams, ps: T, p2: T) -> T {
+    crate::hydraulics::signed_sqrt_reg(ps - p2, DP_REG) * k_orifice_1(p)
 }
 
 /// Orifice ①′ flow Q1′ = k′·√(Ps − P2′), eq. (8).
-pub fn q_orifice_1p(p: &GuideParams, ps: f64, p2b: f64) -> f64 {
-    k_orifice_1p(p) * crate::hydraulics::signed_sqrt_reg(ps - p2b, DP_REG)
+pub fn q_orifice_1p<T: Real>(p: &GuideParams, ps: T, p2b: T) -> T {
+    crate::hydraulics::signed_sqrt_reg(ps - p2b, DP_REG) * k_orifice_1p(p)
 }
 
 /// Nozzle land conductance: Q2 = πX³·P2 / (6η·ln(R20/R2i)), eq. (2).
-pub fn nozzle_conductance(p: &GuideParams, gap: f64) -> f64 {
-    crate::hydraulics::radial_slit_conductance(gap.max(0.0), p.eta, p.r20, p.r2i)
+pub fn nozzle_conductance<T: Real>(p: &GuideParams, gap: T) -> T {
+    crate::hydraulics::radial_slit_conductance(gap.max_c(0.0), p.eta, p.r20, p.r2i)
 }
 
 /// P2 for nozzle gap `gap` and face displacement flow `q_face` = A1·ẏ (eqs. (1), (2), (5), (10)).
-pub fn left_pressure(p: &GuideParams, ps: f64, gap: f64, q_face: f64) -> (f64, bool) {
-    node_pressure(
-        k_orifice_1(p),
+pub fn left_pressure<T: Real>(p: &GuideParams, ps: T, gap: T, q_face: T) -> (T, bool) {
+    node_pressure_in(
+        T::cst(k_orifice_1(p)),
         Drain::Laminar(nozzle_conductance(p, gap)),
         ps,
-        0.0,
+        T::cst(0.0),
         q_face,
         DP_REG,
         P_VACUUM,
@@ -56,12 +57,12 @@ pub fn left_pressure(p: &GuideParams, ps: f64, gap: f64, q_face: f64) -> (f64, b
 }
 
 /// P2′ for face displacement flow `q_face` = −A1·ẏ (eqs. (8), (9), (10)).
-pub fn right_pressure(p: &GuideParams, ps: f64, q_face: f64) -> (f64, bool) {
-    node_pressure(
-        k_orifice_1p(p),
-        Drain::Turbulent(k_restrictor_2p(p)),
+pub fn right_pressure<T: Real>(p: &GuideParams, ps: T, q_face: T) -> (T, bool) {
+    node_pressure_in(
+        T::cst(k_orifice_1p(p)),
+        Drain::Turbulent(T::cst(k_restrictor_2p(p))),
         ps,
-        0.0,
+        T::cst(0.0),
         q_face,
         DP_REG,
         P_VACUUM,
@@ -73,16 +74,35 @@ pub fn right_pressure(p: &GuideParams, ps: f64, q_face: f64) -> (f64, bool) {
 /// chambers. The leak is the root of q_l − G·(P2(q_l) − P2′(q_l)), which is
 /// strictly increasing in q_l (more leak lowers P2 and raises P2′): secant
 /// steps inside a bracket.
-pub fn face_pressures(p: &GuideParams, ps: f64, gap: f64, v: f64) -> (f64, f64, bool) {
-    let q = p.a1 * v;
-    let eval = |ql: f64| {
-        let (p2, c2) = left_pressure(p, ps, gap, q + ql);
-        let (p2b, c2b) = right_pressure(p, ps, -q - ql);
-        (p2, p2b, c2 || c2b)
-    };
+pub fn face_pressures<T: Real>(p: &GuideParams, ps: T, gap: T, v: T) -> (T, T, bool) {
+    let q = v * p.a1;
     if p.leakage <= 0.0 {
-        return eval(0.0);
+        return faces_with_leak(p, ps, gap, q, T::cst(0.0));
     }
+    let ql = leak_flow(p, ps.re(), gap.re(), q.re());
+    if !T::DIFFERENTIATES {
+        return faces_with_leak(p, ps, gap, q, T::cst(ql));
+    }
+    // the leak's tangent by the implicit-function theorem on its residual
+    let (a, b, _) = faces_with_leak(p, ps, gap, q, T::cst(ql));
+    let residual = -(a - b) * p.leakage + ql;
+    let (c, d) = (Dual::<1>::cst, Dual::<1>::var(ql, 0));
+    let (da, db, _) = faces_with_leak(p, c(ps.re()), c(gap.re()), c(q.re()), d);
+    let slope = 1.0 - p.leakage * (da.eps[0] - db.eps[0]);
+    faces_with_leak(p, ps, gap, q, T::implicit(ql, residual, slope))
+}
+
+/// Face pressures (P2, P2′, cavitating) for face flow `q` = A1·ẏ and the
+/// leak `ql` from P2 to P2′.
+fn faces_with_leak<T: Real>(p: &GuideParams, ps: T, gap: T, q: T, ql: T) -> (T, T, bool) {
+    let (p2, c2) = left_pressure(p, ps, gap, q + ql);
+    let (p2b, c2b) = right_pressure(p, ps, -q - ql);
+    (p2, p2b, c2 || c2b)
+}
+
+/// The leak flow solving ql = leakage·(P2(ql) − P2′(ql)) (secant, bracketed).
+fn leak_flow(p: &GuideParams, ps: f64, gap: f64, q: f64) -> f64 {
+    let eval = |ql: f64| faces_with_leak(p, ps, gap, q, ql);
     let resid = |ql: f64| {
         let (a, b, _) = eval(ql);
         ql - p.leakage * (a - b)
@@ -117,11 +137,11 @@ pub fn face_pressures(p: &GuideParams, ps: f64, gap: f64, v: f64) -> (f64, f64, 
             break;
         }
     }
-    eval(b)
+    b
 }
 
 /// Spool acceleration, eq. (11): ms·ÿ = A1·(P2 − P2′) − 2k·y − preload − stops.
-pub fn spool_acceleration(p: &GuideParams, p2: f64, p2b: f64, y: f64, v: f64) -> f64 {
+pub fn spool_acceleration<T: Real>(p: &GuideParams, p2: T, p2b: T, y: T, v: T) -> T {
     let stop = crate::hydraulics::end_stop_force(y, v, p.y_stop, STOP_STIFFNESS, p.ms);
-    (p.a1 * (p2 - p2b) - 2.0 * p.k * y - p.preload + stop) / p.ms
+    ((p2 - p2b) * p.a1 - y * (2.0 * p.k) - p.preload + stop) / p.ms
 }

@@ -11,6 +11,7 @@ pub mod pad;
 pub mod params;
 pub mod variables;
 
+use crate::autodiff::{self, Real};
 use crate::model::StateVar;
 use crate::model::{Event, Model};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
@@ -116,16 +117,16 @@ const STATE_SCALE: [f64; N] = crate::model::nominals(&STATES);
 
 /// Inputs held over a communication step.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Inputs {
-    pub z_ref: f64,
-    pub w_guide: f64,
-    pub f_ext: f64,
-    pub x_cam: f64,
-    pub ps: f64,
+pub struct Inputs<T = f64> {
+    pub z_ref: T,
+    pub w_guide: T,
+    pub f_ext: T,
+    pub x_cam: T,
+    pub ps: T,
     /// dw_guide/dt over the step (host derivative or extrapolation; 0 = hold).
     pub w_rate: f64,
     /// Pad position along the guide and its rate over the step.
-    pub x_table: f64,
+    pub x_table: T,
     pub x_rate: f64,
     /// Start of the step the inputs belong to.
     pub t0: f64,
@@ -143,7 +144,14 @@ impl Inputs {
     }
 
     pub fn from_store(s: &Store) -> Self {
-        let r = |v: G| s.real(v as u32);
+        Self::read(&|vr| s.real(vr), 0.0)
+    }
+}
+
+impl<T: Real> Inputs<T> {
+    /// The inputs `input(vr)` (values, or values with tangents), held from `t0`.
+    pub fn read(input: &dyn Fn(u32) -> T, t0: f64) -> Self {
+        let r = |v: G| input(v as u32);
         Inputs {
             z_ref: r(G::z_ref),
             w_guide: r(G::w_guide),
@@ -153,7 +161,7 @@ impl Inputs {
             w_rate: 0.0,
             x_table: r(G::x_table),
             x_rate: 0.0,
-            t0: 0.0,
+            t0,
         }
     }
 }
@@ -161,11 +169,11 @@ impl Inputs {
 /// Nozzle-flapper gap X: closed loop X0 + (h − z_ref) (the straight surface
 /// senses the table, Fig. 2); open loop X0 − x_cam (Fig. 1, the cam).
 #[inline]
-pub fn nozzle_gap(p: &GuideParams, u: &Inputs, h: f64) -> f64 {
+pub fn nozzle_gap<T: Real>(p: &GuideParams, u: &Inputs<T>, h: T) -> T {
     if p.closed_loop {
-        p.x0 + (h - u.z_ref)
+        (h - u.z_ref) + p.x0
     } else {
-        p.x0 - u.x_cam
+        T::cst(p.x0) - u.x_cam
     }
 }
 
@@ -173,40 +181,40 @@ pub fn nozzle_gap(p: &GuideParams, u: &Inputs, h: f64) -> f64 {
 /// ramped at `w_rate`, plus the built-in waviness at the pad's position
 /// (x_table ramped at `x_rate`).
 #[inline]
-pub fn surface(p: &GuideParams, u: &Inputs, t: f64) -> (f64, f64) {
+pub fn surface<T: Real>(p: &GuideParams, u: &Inputs<T>, t: f64) -> (T, T) {
     let tau = t - u.t0;
     let (wp, slope) = p.waviness_at(u.x_table + u.x_rate * tau);
-    (u.w_guide + u.w_rate * tau + wp, u.w_rate + slope * u.x_rate)
+    (u.w_guide + u.w_rate * tau + wp, slope * u.x_rate + u.w_rate)
 }
 
 /// Film thickness H = H0 + h − w(t).
 #[inline]
-pub fn film(p: &GuideParams, u: &Inputs, h: f64, t: f64) -> f64 {
-    p.h0 + h - surface(p, u, t).0
+pub fn film<T: Real>(p: &GuideParams, u: &Inputs<T>, h: T, t: f64) -> T {
+    h + p.h0 - surface(p, u, t).0
 }
 
 /// Pressures (P2, P2′, P3, cavitating) for state `x` at time `t`.
 #[inline]
-pub fn pressures(p: &GuideParams, u: &Inputs, x: &State, t: f64) -> (f64, f64, f64, bool) {
+pub fn pressures<T: Real>(p: &GuideParams, u: &Inputs<T>, x: &[T; N], t: f64) -> (T, T, T, bool) {
     let (w, w_dot) = surface(p, u, t);
-    pressures_at(p, u, x, p.h0 + x[0] - w, w_dot)
+    pressures_at(p, u, x, x[0] + p.h0 - w, w_dot)
 }
 
 /// [`pressures`] for a known film thickness `hf` and guide-surface rate `w_dot`.
 #[inline]
-fn pressures_at(
+fn pressures_at<T: Real>(
     p: &GuideParams,
-    u: &Inputs,
-    x: &State,
-    hf: f64,
-    w_dot: f64,
-) -> (f64, f64, f64, bool) {
+    u: &Inputs<T>,
+    x: &[T; N],
+    hf: T,
+    w_dot: T,
+) -> (T, T, T, bool) {
     if p.compressible {
-        let c = x[4] <= P_VACUUM || x[5] <= P_VACUUM || x[6] <= P_VACUUM;
+        let c = x[4].re() <= P_VACUUM || x[5].re() <= P_VACUUM || x[6].re() <= P_VACUUM;
         return (
-            x[4].max(P_VACUUM),
-            x[5].max(P_VACUUM),
-            x[6].max(P_VACUUM),
+            x[4].max_c(P_VACUUM),
+            x[5].max_c(P_VACUUM),
+            x[6].max_c(P_VACUUM),
             c,
         );
     }
@@ -223,42 +231,71 @@ pub struct GuideOde<'a> {
     pub u: Inputs,
 }
 
+/// The right-hand side at `t`, in any scalar.
+#[inline]
+pub fn rhs<T: Real>(p: &GuideParams, u: &Inputs<T>, t: f64, x: &[T; N]) -> [T; N] {
+    let (w, w_dot) = surface(p, u, t);
+    let hf = x[0] + p.h0 - w;
+    let (p2, p2b, p3, _) = pressures_at(p, u, x, hf, w_dot);
+    let mut dx = [T::cst(0.0); N];
+    dx[0] = x[1];
+    dx[1] = pad::table_acceleration(p, hf, p3, x[1], u.f_ext);
+    dx[2] = x[3];
+    dx[3] = detector::spool_acceleration(p, p2, p2b, x[2], x[3]);
+    if p.compressible {
+        let gap = nozzle_gap(p, u, x[0]);
+        let q1 = detector::q_orifice_1(p, u.ps, p2);
+        let q2 = detector::nozzle_conductance(p, gap) * p2;
+        let q1b = detector::q_orifice_1p(p, u.ps, p2b);
+        let q2b = crate::hydraulics::signed_sqrt_reg(p2b, detector::DP_REG)
+            * detector::k_restrictor_2p(p);
+        let leak = (p2 - p2b) * p.leakage;
+        let q3 = pad::port_flow(p, u.ps, x[2], p3);
+        let q4 = pad::film_flow(p, hf, p3);
+        let ks = p.beta / p.v_spool;
+        let kp = p.beta / p.v_pocket;
+        let rates = [
+            (q1 - q2 - x[3] * p.a1 - leak) * ks,
+            (q1b - q2b + x[3] * p.a1 + leak) * ks,
+            (q3 - q4 - (x[1] - w_dot) * p.a4()) * kp,
+        ];
+        for (k, r) in rates.into_iter().enumerate() {
+            // cavitation: a pressure at absolute vacuum cannot fall further
+            dx[4 + k] = crate::hydraulics::floored_rate(x[4 + k], r);
+        }
+    }
+    dx
+}
+
 impl OdeSystem<N> for GuideOde<'_> {
     #[inline]
     fn rhs(&self, t: f64, x: &State) -> State {
-        let (p, u) = (self.p, &self.u);
-        let (w, w_dot) = surface(p, u, t);
-        let hf = p.h0 + x[0] - w;
-        let (p2, p2b, p3, _) = pressures_at(p, u, x, hf, w_dot);
-        let mut dx = State::zeros();
-        dx[0] = x[1];
-        dx[1] = pad::table_acceleration(p, hf, p3, x[1], u.f_ext);
-        dx[2] = x[3];
-        dx[3] = detector::spool_acceleration(p, p2, p2b, x[2], x[3]);
-        if p.compressible {
-            let gap = nozzle_gap(p, u, x[0]);
-            let q1 = detector::q_orifice_1(p, u.ps, p2);
-            let q2 = detector::nozzle_conductance(p, gap) * p2;
-            let q1b = detector::q_orifice_1p(p, u.ps, p2b);
-            let q2b = detector::k_restrictor_2p(p)
-                * crate::hydraulics::signed_sqrt_reg(p2b, detector::DP_REG);
-            let leak = p.leakage * (p2 - p2b);
-            let q3 = pad::port_flow(p, u.ps, x[2], p3);
-            let q4 = pad::film_flow(p, hf, p3);
-            let ks = p.beta / p.v_spool;
-            let kp = p.beta / p.v_pocket;
-            let rates = [
-                ks * (q1 - q2 - p.a1 * x[3] - leak),
-                ks * (q1b - q2b + p.a1 * x[3] + leak),
-                kp * (q3 - q4 - p.a4() * (x[1] - w_dot)),
-            ];
-            for (k, r) in rates.into_iter().enumerate() {
-                // cavitation: a pressure at absolute vacuum cannot fall further
-                dx[4 + k] = crate::hydraulics::floored_rate(x[4 + k], r);
-            }
-        }
-        dx
+        State::from(rhs(self.p, &self.u, t, &(*x).into()))
     }
+}
+
+/// Every output that depends on the state and the inputs, in any scalar
+/// (at the inputs' own time: no ramp).
+pub fn outputs<T: Real>(p: &GuideParams, u: &Inputs<T>, x: &[T; N], set: &mut dyn FnMut(G, T)) {
+    let (p2, p2b, p3, _) = pressures(p, u, x, u.t0);
+    let hf = film(p, u, x[0], u.t0);
+    let q3 = pad::port_flow(p, u.ps, x[2], p3);
+    let q1 = detector::q_orifice_1(p, u.ps, p2);
+    let q1b = detector::q_orifice_1p(p, u.ps, p2b);
+    set(G::h_table, x[0]);
+    set(G::v_table, x[1]);
+    set(G::H_film, hf);
+    set(G::w_surface, surface(p, u, u.t0).0);
+    set(G::x_gap, nozzle_gap(p, u, x[0]));
+    set(G::y_spool, x[2]);
+    set(G::P_2, p2);
+    set(G::P_2b, p2b);
+    set(G::P_pocket, p3);
+    set(G::Q_supply, q1 + q1b + q3);
+    set(G::Q_port, q3);
+    set(G::Q_film, pad::film_flow(p, hf, p3));
+    set(G::F_support, pad::support_force(p, hf, p3));
+    set(G::straightness_error, x[0] - u.z_ref);
 }
 
 /// Physical events reported once per transition.
@@ -287,10 +324,6 @@ pub struct HydrostaticGuide {
 }
 
 impl HydrostaticGuide {
-    pub fn state(&self) -> State {
-        State::from_column_slice(&self.x)
-    }
-
     fn options(&self) -> SolverOptions<N> {
         SolverOptions::scaled(self.params.rel_tol, STATE_SCALE, 1e-2)
     }
@@ -329,7 +362,7 @@ impl HydrostaticGuide {
             x[0] += d[0].clamp(-20e-6, 20e-6);
             x[2] += d[1].clamp(-0.2e-3, 0.2e-3);
         }
-        let (p2, p2b, p3, _) = pressures(&pinc, u, &x, u.t0);
+        let (p2, p2b, p3, _) = pressures(&pinc, u, &x.into(), u.t0);
         x[4] = p2;
         x[5] = p2b;
         x[6] = p3;
@@ -384,11 +417,30 @@ impl Model for HydrostaticGuide {
         self.x.copy_from_slice(x);
     }
 
-    fn derivatives(&self, store: &Store, t: f64) -> Vec<f64> {
+    fn derivatives_in<T: Real>(
+        &self,
+        _store: &Store,
+        t: f64,
+        x: &[T],
+        input: &dyn Fn(u32) -> T,
+    ) -> Vec<T> {
         // inputs as set at t (no ramp: the host's solver interpolates)
-        let u = Inputs::held_at(store, t);
-        let ode = GuideOde { p: &self.params, u };
-        ode.rhs(t, &self.state()).as_slice().to_vec()
+        let u = Inputs::read(input, t);
+        rhs(&self.params, &u, t, &autodiff::array(x)).to_vec()
+    }
+
+    fn outputs_in<T: Real>(
+        &self,
+        _store: &Store,
+        t: f64,
+        x: &[T],
+        input: &dyn Fn(u32) -> T,
+        out: &mut dyn FnMut(u32, T),
+    ) {
+        let u = Inputs::read(input, t);
+        outputs(&self.params, &u, &autodiff::array(x), &mut |v, value| {
+            out(v as u32, value)
+        });
     }
 
     fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>) {
@@ -444,12 +496,9 @@ impl Model for HydrostaticGuide {
     fn write_outputs(&self, store: &mut Store, _t: f64) {
         let p = &self.params;
         let u = Inputs::from_store(store);
-        let x = self.state();
-        let (p2, p2b, p3, _) = pressures(p, &u, &x, u.t0);
-        let hf = film(p, &u, x[0], u.t0);
-        let q3 = pad::port_flow(p, u.ps, x[2], p3);
-        let q1 = detector::q_orifice_1(p, u.ps, p2);
-        let q1b = detector::q_orifice_1p(p, u.ps, p2b);
+        outputs(p, &u, &self.x, &mut |v, value| {
+            store.set_real(v as u32, value)
+        });
         let mut set = |v: G, value: f64| store.set_real(v as u32, value);
         set(G::P20, p.p20);
         set(G::P20_prime, p.p20p);
@@ -462,20 +511,6 @@ impl Model for HydrostaticGuide {
         set(G::lin_A, lin.a);
         set(G::lin_B, lin.b);
         set(G::lin_C, lin.c);
-        set(G::h_table, x[0]);
-        set(G::v_table, x[1]);
-        set(G::H_film, hf);
-        set(G::w_surface, surface(p, &u, u.t0).0);
-        set(G::x_gap, nozzle_gap(p, &u, x[0]));
-        set(G::y_spool, x[2]);
-        set(G::P_2, p2);
-        set(G::P_2b, p2b);
-        set(G::P_pocket, p3);
-        set(G::Q_supply, q1 + q1b + q3);
-        set(G::Q_port, q3);
-        set(G::Q_film, pad::film_flow(p, hf, p3));
-        set(G::F_support, pad::support_force(p, hf, p3));
-        set(G::straightness_error, x[0] - u.z_ref);
     }
 
     fn solver_stats(&self) -> SolverStats {
@@ -486,7 +521,7 @@ impl Model for HydrostaticGuide {
 impl HydrostaticGuide {
     fn report_events(&mut self, u: &Inputs, t: f64, events: &mut Vec<Event>) {
         let p = self.params;
-        let x = self.state();
+        let x = self.x;
         let hf = film(&p, u, x[0], t);
         let (_, _, p3, cav) = pressures(&p, u, &x, t);
         let checks = [

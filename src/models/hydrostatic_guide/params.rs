@@ -58,15 +58,15 @@ pub struct GuideParams {
 
 impl GuideParams {
     /// The built-in waviness profile and its slope at position `x`.
-    pub fn waviness_at(&self, x: f64) -> (f64, f64) {
+    pub fn waviness_at<T: crate::autodiff::Real>(&self, x: T) -> (T, T) {
         // (components with a = 0 add exactly nothing: skipped)
-        self.waviness
-            .iter()
-            .filter(|(a, _)| *a != 0.0)
-            .fold((0.0, 0.0), |(w, dw), &(a, l)| {
+        self.waviness.iter().filter(|(a, _)| *a != 0.0).fold(
+            (T::cst(0.0), T::cst(0.0)),
+            |(w, dw), &(a, l)| {
                 let k = 2.0 * PI / l;
-                (w + a * (k * x).sin(), dw + a * k * (k * x).cos())
-            })
+                (w + (x * k).sin() * a, dw + (x * k).cos() * (a * k))
+            },
+        )
     }
 
     /// Read Table 1 from the store and calibrate at supply `ps`.

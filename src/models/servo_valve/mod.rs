@@ -12,6 +12,7 @@ pub mod pilot;
 pub mod torque_motor;
 pub mod variables;
 
+use crate::autodiff::{self, Real};
 use crate::hydraulics::floored_rate;
 use crate::model::StateVar;
 use crate::model::{Event, Model};
@@ -107,33 +108,41 @@ const STATE_SCALE: [f64; N] = crate::model::nominals(&STATES);
 
 /// Inputs held constant over a communication step (dither is added inside).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Inputs {
-    pub i_diff: f64,
-    pub ps: f64,
-    pub pt: f64,
-    pub pa: f64,
-    pub pb: f64,
+pub struct Inputs<T = f64> {
+    pub i_diff: T,
+    pub ps: T,
+    pub pt: T,
+    pub pa: T,
+    pub pb: T,
     pub dither_amplitude: f64,
     pub dither_frequency: f64,
 }
 
 impl Inputs {
     pub fn from_store(s: &Store) -> Self {
-        let r = |v: V| s.real(v as u32);
+        Self::read(s, &|vr| s.real(vr))
+    }
+}
+
+impl<T: Real> Inputs<T> {
+    /// The inputs `input(vr)` (values, or values with tangents) and the
+    /// dither parameters from the store.
+    pub fn read(s: &Store, input: &dyn Fn(u32) -> T) -> Self {
+        let r = |v: V| input(v as u32);
         Inputs {
             i_diff: r(V::i_diff),
             ps: r(V::p_S),
             pt: r(V::p_T),
             pa: r(V::p_A),
             pb: r(V::p_B),
-            dither_amplitude: r(V::dither_amplitude),
-            dither_frequency: r(V::dither_frequency),
+            dither_amplitude: s.real(V::dither_amplitude as u32),
+            dither_frequency: s.real(V::dither_frequency as u32),
         }
     }
 
     /// Applied differential current including dither at time `t` [A].
     #[inline]
-    pub fn current(&self, t: f64, t0: f64) -> f64 {
+    pub fn current(&self, t: f64, t0: f64) -> T {
         if self.dither_amplitude > 0.0 {
             self.i_diff
                 + self.dither_amplitude
@@ -153,43 +162,72 @@ pub struct ValveOde<'a> {
 
 /// Nozzle back pressures for state `x`: (p0, p0′, cavitating).
 #[inline]
-pub fn back_pressures(p: &ValveParams, u: &Inputs, x: &State) -> (f64, f64, bool) {
+pub fn back_pressures<T: Real>(p: &ValveParams, u: &Inputs<T>, x: &[T; N]) -> (T, T, bool) {
     if p.compressible {
-        let (a, b) = (x[5].max(P_VACUUM), x[6].max(P_VACUUM));
-        return (a, b, x[5] <= P_VACUUM || x[6] <= P_VACUUM);
+        let (a, b) = (x[5].max_c(P_VACUUM), x[6].max_c(P_VACUUM));
+        return (a, b, x[5].re() <= P_VACUUM || x[6].re() <= P_VACUUM);
     }
-    let (left, right) = pilot::side_areas(p, p.lf * x[0], x[2]);
-    let q_face = p.a_face * x[3];
+    let (left, right) = pilot::side_areas(p, x[0] * p.lf, x[2]);
+    let q_face = x[3] * p.a_face;
     let (p0, c0) = pilot::back_pressure(p, &left, u.ps, u.pt, q_face);
     let (p1, c1) = pilot::back_pressure(p, &right, u.ps, u.pt, -q_face);
     (p0, p1, c0 || c1)
 }
 
+/// The right-hand side at `t` (dither phase from `t0`), in any scalar.
+#[inline]
+pub fn rhs<T: Real>(p: &ValveParams, u: &Inputs<T>, t0: f64, t: f64, x: &[T; N]) -> [T; N] {
+    let (theta, omega, y, v, i_m) = (x[0], x[1], x[2], x[3], x[4]);
+    let i_applied = u.current(t, t0);
+    let zero = T::cst(0.0);
+    let mut dx = [zero; N];
+    dx[0] = omega;
+    dx[1] = torque_motor::flapper_acceleration(p, theta, omega, i_m);
+    let (p0, p0r, _) = back_pressures(p, u, x);
+    dx[2] = v;
+    dx[3] = pilot::spool_acceleration(p, p0, p0r, u.ps, u.pt, y, v);
+    dx[4] = torque_motor::hysteresis_rate(p, i_applied, i_m);
+    if p.compressible {
+        let (left, right) = pilot::side_areas(p, theta * p.lf, y);
+        let (q0, q1) = pilot::side_flows(p, &left, u.ps, u.pt, p0);
+        let (q0r, q1r) = pilot::side_flows(p, &right, u.ps, u.pt, p0r);
+        let k = p.beta / p.v_chamber;
+        // continuity (28) with compressibility: V/β ṗ = Q0 − Q1 − A ẏ
+        // a chamber at absolute vacuum cannot fall further
+        dx[5] = floored_rate(x[5], (q0 - q1 - v * p.a_face) * k);
+        dx[6] = floored_rate(x[6], (q0r - q1r + v * p.a_face) * k);
+    }
+    dx
+}
+
+/// Every output that depends on the state and the inputs, in any scalar.
+pub fn outputs<T: Real>(p: &ValveParams, u: &Inputs<T>, x: &[T; N], set: &mut dyn FnMut(V, T)) {
+    let (p0, p0r, _) = back_pressures(p, u, x);
+    let (left, right) = pilot::side_areas(p, x[0] * p.lf, x[2]);
+    let (q0, _) = pilot::side_flows(p, &left, u.ps, u.pt, p0);
+    let (q0r, _) = pilot::side_flows(p, &right, u.ps, u.pt, p0r);
+    let ports = main_stage::port_flows(p, x[2], u.ps, u.pt, u.pa, u.pb);
+    let forces = torque_motor::pole_forces(p, x[0], x[4]);
+    set(V::x_flapper, x[0] * p.lf);
+    set(V::y_spool, x[2]);
+    set(V::v_spool, x[3]);
+    set(V::p_nozzle_left, p0);
+    set(V::p_nozzle_right, p0r);
+    set(V::Q_A, ports.q_a);
+    set(V::Q_B, ports.q_b);
+    set(V::Q_pilot, q0 + q0r);
+    set(V::Q_supply, ports.q_supply + q0 + q0r);
+    set(V::F_magnetic, forces.f1 - forces.f2);
+    set(V::F_pole_1, forces.f1);
+    set(V::F_pole_2, forces.f2);
+    set(V::i_magnetic, x[4]);
+    set(V::F_friction, pilot::friction_force(p, u.ps, u.pt, x[3]));
+}
+
 impl OdeSystem<N> for ValveOde<'_> {
     #[inline]
     fn rhs(&self, t: f64, x: &State) -> State {
-        let p = self.p;
-        let u = &self.u;
-        let (theta, omega, y, v, i_m) = (x[0], x[1], x[2], x[3], x[4]);
-        let i_applied = u.current(t, self.t0);
-        let mut dx = State::zeros();
-        dx[0] = omega;
-        dx[1] = torque_motor::flapper_acceleration(p, theta, omega, i_m);
-        let (p0, p0r, _) = back_pressures(p, u, x);
-        dx[2] = v;
-        dx[3] = pilot::spool_acceleration(p, p0, p0r, u.ps, u.pt, y, v);
-        dx[4] = torque_motor::hysteresis_rate(p, i_applied, i_m);
-        if p.compressible {
-            let (left, right) = pilot::side_areas(p, p.lf * theta, y);
-            let (q0, q1) = pilot::side_flows(p, &left, u.ps, u.pt, p0);
-            let (q0r, q1r) = pilot::side_flows(p, &right, u.ps, u.pt, p0r);
-            let k = p.beta / p.v_chamber;
-            // continuity (28) with compressibility: V/β ṗ = Q0 − Q1 − A ẏ
-            // a chamber at absolute vacuum cannot fall further
-            dx[5] = floored_rate(x[5], k * (q0 - q1 - p.a_face * v));
-            dx[6] = floored_rate(x[6], k * (q0r - q1r + p.a_face * v));
-        }
-        dx
+        State::from(rhs(self.p, &self.u, self.t0, t, &(*x).into()))
     }
 }
 
@@ -215,22 +253,18 @@ pub struct ServoValve {
 }
 
 impl ServoValve {
-    pub fn state(&self) -> State {
-        State::from_column_slice(&self.x)
-    }
-
     fn options(&self) -> SolverOptions<N> {
         SolverOptions::scaled(self.params.rel_tol, STATE_SCALE, 1e-3)
     }
 
     /// Steady state for a constant current (no dither): static torque balance,
     /// the exact follow-up y = (Y/X)·x, and the balanced back pressures.
-    fn steady_state(p: &ValveParams, u: &Inputs) -> State {
+    fn steady_state(p: &ValveParams, u: &Inputs) -> [f64; N] {
         let i_m = u.i_diff;
         let theta = torque_motor::static_angle(p, i_m).clamp(-p.x0 / p.lf, p.x0 / p.lf);
         let xf = p.lf * theta;
         let y = (p.y0 / p.x0 * xf).clamp(-p.y_stop, p.y_stop);
-        let mut x = State::zeros();
+        let mut x = [0.0; N];
         x[0] = theta;
         x[2] = y;
         x[4] = i_m;
@@ -257,12 +291,9 @@ impl Model for ServoValve {
         let params = ValveParams::from_store(store);
         params.validate()?;
         let u = Inputs::from_store(store);
-        let x = Self::steady_state(&params, &u);
-        let mut arr = [0.0; N];
-        arr.copy_from_slice(x.as_slice());
         Ok(ServoValve {
             params,
-            x: arr,
+            x: Self::steady_state(&params, &u),
             solver: Rodas4::new(),
             t0: start_time,
             flags: EventFlags::default(),
@@ -280,13 +311,29 @@ impl Model for ServoValve {
         self.x.copy_from_slice(x);
     }
 
-    fn derivatives(&self, store: &Store, t: f64) -> Vec<f64> {
-        let ode = ValveOde {
-            p: &self.params,
-            u: Inputs::from_store(store),
-            t0: self.t0,
-        };
-        ode.rhs(t, &self.state()).as_slice().to_vec()
+    fn derivatives_in<T: Real>(
+        &self,
+        store: &Store,
+        t: f64,
+        x: &[T],
+        input: &dyn Fn(u32) -> T,
+    ) -> Vec<T> {
+        let u = Inputs::read(store, input);
+        rhs(&self.params, &u, self.t0, t, &autodiff::array(x)).to_vec()
+    }
+
+    fn outputs_in<T: Real>(
+        &self,
+        store: &Store,
+        _t: f64,
+        x: &[T],
+        input: &dyn Fn(u32) -> T,
+        out: &mut dyn FnMut(u32, T),
+    ) {
+        let u = Inputs::read(store, input);
+        outputs(&self.params, &u, &autodiff::array(x), &mut |v, value| {
+            out(v as u32, value)
+        });
     }
 
     fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>) {
@@ -336,30 +383,11 @@ impl Model for ServoValve {
     }
 
     fn write_outputs(&self, store: &mut Store, _t: f64) {
-        let p = &self.params;
         let u = Inputs::from_store(store);
-        let x = self.state();
-        let (p0, p0r, _) = back_pressures(p, &u, &x);
-        let (left, right) = pilot::side_areas(p, p.lf * x[0], x[2]);
-        let (q0, _) = pilot::side_flows(p, &left, u.ps, u.pt, p0);
-        let (q0r, _) = pilot::side_flows(p, &right, u.ps, u.pt, p0r);
-        let ports = main_stage::port_flows(p, x[2], u.ps, u.pt, u.pa, u.pb);
-        let forces = torque_motor::pole_forces(p, x[0], x[4]);
+        outputs(&self.params, &u, &self.x, &mut |v, value| {
+            store.set_real(v as u32, value)
+        });
         let mut set = |v: V, value: f64| store.set_real(v as u32, value);
-        set(V::x_flapper, p.lf * x[0]);
-        set(V::y_spool, x[2]);
-        set(V::v_spool, x[3]);
-        set(V::p_nozzle_left, p0);
-        set(V::p_nozzle_right, p0r);
-        set(V::Q_A, ports.q_a);
-        set(V::Q_B, ports.q_b);
-        set(V::Q_pilot, q0 + q0r);
-        set(V::Q_supply, ports.q_supply + q0 + q0r);
-        set(V::F_magnetic, forces.f1 - forces.f2);
-        set(V::F_pole_1, forces.f1);
-        set(V::F_pole_2, forces.f2);
-        set(V::i_magnetic, x[4]);
-        set(V::F_friction, pilot::friction_force(p, u.ps, u.pt, x[3]));
         let lin = self.theory;
         set(V::lin_flapper_fn, lin[0]);
         set(V::lin_flapper_zeta, lin[1]);
@@ -391,7 +419,7 @@ pub fn linear_theory(p: &ValveParams, ps: f64) -> [f64; 5] {
 impl ServoValve {
     fn report_events(&mut self, u: &Inputs, t: f64, events: &mut Vec<Event>) {
         let p = &self.params;
-        let x = self.state();
+        let x = self.x;
         let at_stop = x[2].abs() >= p.y_stop;
         if at_stop != self.flags.spool_at_stop {
             events.push(Event::warning(if at_stop {

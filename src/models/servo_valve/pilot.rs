@@ -2,7 +2,8 @@
 //! back-pressure forces (29) and the spool (30) of Oshima & Kanai (1958).
 
 use super::params::{ValveParams, DP_REG, STOP_STIFFNESS};
-use crate::hydraulics::{node_pressure, signed_sqrt_reg, smooth_opening, Drain};
+use crate::autodiff::Real;
+use crate::hydraulics::{node_pressure_in, signed_sqrt_reg, smooth_opening, Drain};
 use crate::units::P_VACUUM;
 
 /// Smallest geometric gap kept open by surface roughness [m].
@@ -10,32 +11,32 @@ const MIN_GAP: f64 = 1e-8;
 
 /// Flow areas of one side of the pilot stage.
 #[derive(Clone, Copy, Debug)]
-pub struct SideAreas {
+pub struct SideAreas<T = f64> {
     /// Control-orifice area α0·π·d0·sinθ·(Y ∓ y), eq. (26) [m²].
-    pub control: f64,
+    pub control: T,
     /// Nozzle curtain area α1·π·d1·(X ∓ x), eq. (27) [m²].
-    pub nozzle: f64,
+    pub nozzle: T,
 }
 
 /// Areas of the left (p0) and right (p0′) sides for flapper `x` and spool `y`.
 #[inline]
-pub fn side_areas(p: &ValveParams, x: f64, y: f64) -> (SideAreas, SideAreas) {
+pub fn side_areas<T: Real>(p: &ValveParams, x: T, y: T) -> (SideAreas<T>, SideAreas<T>) {
     let kc = p.k_control();
     let kn = p.k_nozzle();
     let left = SideAreas {
-        control: kc * smooth_opening(p.y0 - y, MIN_GAP),
-        nozzle: kn * smooth_opening(p.x0 - x, MIN_GAP),
+        control: smooth_opening(T::cst(p.y0) - y, MIN_GAP) * kc,
+        nozzle: smooth_opening(T::cst(p.x0) - x, MIN_GAP) * kn,
     };
     let right = SideAreas {
-        control: kc * smooth_opening(p.y0 + y, MIN_GAP),
-        nozzle: kn * smooth_opening(p.x0 + x, MIN_GAP),
+        control: smooth_opening(y + p.y0, MIN_GAP) * kc,
+        nozzle: smooth_opening(x + p.x0, MIN_GAP) * kn,
     };
     (left, right)
 }
 
 /// Flows of one side at back pressure `p0`: (Q0 through the control orifice, Q1 through the nozzle).
 #[inline]
-pub fn side_flows(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, p0: f64) -> (f64, f64) {
+pub fn side_flows<T: Real>(p: &ValveParams, a: &SideAreas<T>, ps: T, pt: T, p0: T) -> (T, T) {
     let c = (2.0 / p.rho).sqrt();
     let q0 = a.control * c * signed_sqrt_reg(ps - p0, DP_REG);
     let q1 = a.nozzle * c * signed_sqrt_reg(p0 - pt, DP_REG);
@@ -46,9 +47,15 @@ pub fn side_flows(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, p0: f64) -> 
 /// Q0(p0) = Q1(p0) + q_face, with q_face the face displacement flow (A·ẏ on
 /// the left, −A·ẏ on the right). Below absolute vacuum the oil cavitates: the
 /// pressure is clamped there (returns `true` as second value).
-pub fn back_pressure(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, q_face: f64) -> (f64, bool) {
+pub fn back_pressure<T: Real>(
+    p: &ValveParams,
+    a: &SideAreas<T>,
+    ps: T,
+    pt: T,
+    q_face: T,
+) -> (T, bool) {
     let c = (2.0 / p.rho).sqrt();
-    node_pressure(
+    node_pressure_in(
         a.control * c,
         Drain::Turbulent(a.nozzle * c),
         ps,
@@ -64,29 +71,21 @@ pub fn back_pressure(p: &ValveParams, a: &SideAreas, ps: f64, pt: f64, q_face: f
 /// F = F_s·(k + (1 − k)·exp(−(v/v_stribeck)²))·tanh(v/v_stick),
 /// F_s = lock_friction·A·(p_S − p_T), k = kinetic_ratio.
 #[inline]
-pub fn friction_force(p: &ValveParams, ps: f64, pt: f64, v: f64) -> f64 {
-    let fs = p.lock_friction * p.a_face * (ps - pt).max(0.0);
+pub fn friction_force<T: Real>(p: &ValveParams, ps: T, pt: T, v: T) -> T {
+    let fs = (ps - pt).max_c(0.0) * (p.lock_friction * p.a_face);
     let z = v / p.v_stribeck;
-    let level = p.kinetic_ratio + (1.0 - p.kinetic_ratio) * (-z * z).exp();
+    let level = (-z * z).exp() * (1.0 - p.kinetic_ratio) + p.kinetic_ratio;
     fs * level * (v / p.v_stick).tanh()
 }
 
 /// End-stop contact force on the spool (stiff spring plus critical damping when engaged).
 #[inline]
-pub fn stop_force(p: &ValveParams, y: f64, v: f64) -> f64 {
+pub fn stop_force<T: Real>(p: &ValveParams, y: T, v: T) -> T {
     crate::hydraulics::end_stop_force(y, v, p.y_stop, STOP_STIFFNESS, p.m)
 }
 
 /// Spool acceleration, eq. (30): m ÿ = A (p0 − p0′) − b ẏ − friction − stop.
 #[inline]
-pub fn spool_acceleration(
-    p: &ValveParams,
-    p0: f64,
-    p0r: f64,
-    ps: f64,
-    pt: f64,
-    y: f64,
-    v: f64,
-) -> f64 {
-    (p.a_face * (p0 - p0r) - p.b * v - friction_force(p, ps, pt, v) + stop_force(p, y, v)) / p.m
+pub fn spool_acceleration<T: Real>(p: &ValveParams, p0: T, p0r: T, ps: T, pt: T, y: T, v: T) -> T {
+    ((p0 - p0r) * p.a_face - v * p.b - friction_force(p, ps, pt, v) + stop_force(p, y, v)) / p.m
 }

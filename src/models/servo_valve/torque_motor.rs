@@ -1,48 +1,49 @@
 //! Torque motor and flapper: eqs. (1)-(25) of Oshima & Kanai (1958).
 
 use super::params::ValveParams;
+use crate::autodiff::Real;
 use crate::units::MU0;
 
 /// Pole forces for armature angle `theta` and effective magnetising current `i_eff`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PoleForces {
+pub struct PoleForces<T = f64> {
     /// F1 at the narrowing gaps (upper-left, lower-right), eq. (10) [N].
-    pub f1: f64,
+    pub f1: T,
     /// F2 at the widening gaps (upper-right, lower-left), eq. (11) [N].
-    pub f2: f64,
+    pub f2: T,
 }
 
-impl PoleForces {
+impl<T: Real> PoleForces<T> {
     /// Torque about the pin: 2·lg·(F1 − F2), eq. (22).
-    pub fn torque(&self, p: &ValveParams) -> f64 {
-        2.0 * p.lg * (self.f1 - self.f2)
+    pub fn torque(&self, p: &ValveParams) -> T {
+        (self.f1 - self.f2) * (2.0 * p.lg)
     }
 }
 
 /// Coil flux φ′ = μ0·n·(i1 − i2)·S / (2 Xg), eq. (9) in SI (equal in both gaps).
 #[inline]
-pub fn coil_flux(p: &ValveParams, i_eff: f64) -> f64 {
-    MU0 * p.turns * i_eff * p.s_pole / (2.0 * p.xg0)
+pub fn coil_flux<T: Real>(p: &ValveParams, i_eff: T) -> T {
+    i_eff * (MU0 * p.turns) * p.s_pole / (2.0 * p.xg0)
 }
 
 /// Magnet flux split between the parallel gaps, eqs. (7), (8): (φ1, φ2).
 #[inline]
-pub fn magnet_flux_split(p: &ValveParams, xg: f64) -> (f64, f64) {
-    let phi1 = p.phi_m * (p.xg0 + xg) / (2.0 * p.xg0);
-    let phi2 = p.phi_m * (p.xg0 - xg) / (2.0 * p.xg0);
+pub fn magnet_flux_split<T: Real>(p: &ValveParams, xg: T) -> (T, T) {
+    let phi1 = (xg + p.xg0) * p.phi_m / (2.0 * p.xg0);
+    let phi2 = (T::cst(p.xg0) - xg) * p.phi_m / (2.0 * p.xg0);
     (phi1, phi2)
 }
 
 /// Pole forces F = kφ·(gap flux)², eqs. (10)-(12), at armature angle `theta`.
 #[inline]
-pub fn pole_forces(p: &ValveParams, theta: f64, i_eff: f64) -> PoleForces {
-    let xg = p.lg * theta;
+pub fn pole_forces<T: Real>(p: &ValveParams, theta: T, i_eff: T) -> PoleForces<T> {
+    let xg = theta * p.lg;
     let (phi1, phi2) = magnet_flux_split(p, xg);
     let phic = coil_flux(p, i_eff);
     let k = p.k_phi();
     PoleForces {
-        f1: k * (phi1 + phic).powi(2),
-        f2: k * (phi2 - phic).powi(2),
+        f1: (phi1 + phic).powi(2) * k,
+        f2: (phi2 - phic).powi(2) * k,
     }
 }
 
@@ -51,27 +52,33 @@ pub fn pole_forces(p: &ValveParams, theta: f64, i_eff: f64) -> PoleForces {
 /// magnetisation relaxes to the nearest point of that band with the eddy-current
 /// time constant. This is the physical hysteresis of Fig. 9.
 #[inline]
-pub fn hysteresis_rate(p: &ValveParams, i_applied: f64, i_eff: f64) -> f64 {
+pub fn hysteresis_rate<T: Real>(p: &ValveParams, i_applied: T, i_eff: T) -> T {
     let lo = i_applied - p.i_coercive;
     let hi = i_applied + p.i_coercive;
-    let target = i_eff.clamp(lo, hi);
+    let target = if i_eff.re() < lo.re() {
+        lo
+    } else if i_eff.re() > hi.re() {
+        hi
+    } else {
+        i_eff
+    };
     (target - i_eff) / p.tau_eddy
 }
 
 /// Angular acceleration of the armature, eq. (22): J θ̈ = 2 lg (F1 − F2) − bf θ̇ − kP θ − nozzle contact.
 #[inline]
-pub fn flapper_acceleration(p: &ValveParams, theta: f64, omega: f64, i_eff: f64) -> f64 {
+pub fn flapper_acceleration<T: Real>(p: &ValveParams, theta: T, omega: T, i_eff: T) -> T {
     let forces = pole_forces(p, theta, i_eff);
-    let x = p.lf * theta;
+    let x = theta * p.lf;
     // the nozzles are the flapper's mechanical stops at |x| = X
     let pen = x.abs() - p.x0;
-    let contact = if pen > 0.0 {
-        -x.signum() * p.lf * super::params::STOP_STIFFNESS * pen
-            - p.lf * p.lf * contact_damping(p) * omega
+    let contact = if pen.re() > 0.0 {
+        pen * (-x.signum() * p.lf * super::params::STOP_STIFFNESS)
+            - omega * (p.lf * p.lf * contact_damping(p))
     } else {
-        0.0
+        T::cst(0.0)
     };
-    (forces.torque(p) - p.bf * omega - p.kp * theta + contact) / p.j
+    (forces.torque(p) - omega * p.bf - theta * p.kp + contact) / p.j
 }
 
 fn contact_damping(p: &ValveParams) -> f64 {
