@@ -60,6 +60,8 @@ pub trait Slave: Send {
     fn get_event_indicators(&self, n: usize) -> CallResult<Vec<f64>>;
     fn get_nominals(&self, n: usize) -> CallResult<Vec<f64>>;
     fn enter_event_mode(&mut self) -> CallResult<()>;
+    fn enter_step_mode(&mut self) -> CallResult<()>;
+    fn next_time_event(&self) -> Option<f64>;
     fn new_discrete_states(&mut self) -> CallResult<EventInfo>;
     fn enter_continuous_time_mode(&mut self) -> CallResult<()>;
     fn completed_integrator_step(&mut self) -> CallResult<Vec<Event>>;
@@ -67,6 +69,22 @@ pub trait Slave: Send {
     /// The event indicators now, whatever the interface (FMI 3.0 declares
     /// them as variables); zeros before initialisation.
     fn indicator_values(&self) -> Vec<f64>;
+    /// `J·seed` of the unknowns with respect to the knowns (exact, forward mode).
+    fn directional_derivative(
+        &self,
+        fname: &str,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> CallResult<Vec<f64>>;
+    /// `seedᵀ·J` of the unknowns with respect to the knowns.
+    fn adjoint_derivative(
+        &self,
+        fname: &str,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> CallResult<Vec<f64>>;
 }
 
 fn foreign() -> CallError {
@@ -110,6 +128,12 @@ impl<M: Model> Slave for Simulation<M> {
     fn get_nominals(&self, n: usize) -> CallResult<Vec<f64>> {
         Simulation::get_nominals(self, n)
     }
+    fn enter_step_mode(&mut self) -> CallResult<()> {
+        Simulation::enter_step_mode(self)
+    }
+    fn next_time_event(&self) -> Option<f64> {
+        Simulation::next_time_event(self)
+    }
     fn enter_event_mode(&mut self) -> CallResult<()> {
         Simulation::enter_event_mode(self)
     }
@@ -130,6 +154,24 @@ impl<M: Model> Slave for Simulation<M> {
     }
     fn indicator_values(&self) -> Vec<f64> {
         Simulation::indicator_values(self)
+    }
+    fn directional_derivative(
+        &self,
+        fname: &str,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> CallResult<Vec<f64>> {
+        Simulation::directional_derivative(self, fname, unknowns, knowns, seed)
+    }
+    fn adjoint_derivative(
+        &self,
+        fname: &str,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> CallResult<Vec<f64>> {
+        Simulation::adjoint_derivative(self, fname, unknowns, knowns, seed)
     }
     fn time(&self) -> f64 {
         Simulation::time(self)

@@ -5,6 +5,10 @@
 
 #![forbid(unsafe_code)]
 
+#[cfg(test)]
+mod derivative_tests;
+mod derivatives;
+
 use crate::model::{Event, Model};
 use crate::variables::fnv1a;
 use crate::variables::{interface_token, Causality, Store, Value, VarType, Variability};
@@ -587,6 +591,15 @@ impl<M: Model> Simulation<M> {
         let Some(m0) = self.model.clone() else {
             return self.do_step(t, h).map(|e| (e, None));
         };
+        // a time event inside the step (the axis's built-in cut): the step
+        // ends exactly there (unless a state event comes first)
+        if let Some(te) = m0.next_time_event(&self.store, t) {
+            let margin = 4.0 * f64::EPSILON * t.abs().max(h);
+            if te > t + margin && te < t + h - margin {
+                let (events, early) = self.do_step_to_event(t, te - t)?;
+                return Ok((events, Some(early.unwrap_or(self.time))));
+            }
+        }
         let full = self.do_step(t, h)?;
         let crossed = |a: &[f64], b: &[f64]| a.iter().zip(b).any(|(x, y)| (*x > 0.0) != (*y > 0.0));
         let z0 = m0.event_indicators(&self.store, t);
@@ -784,20 +797,46 @@ impl<M: Model> Simulation<M> {
         Ok(M::STATES.iter().map(|s| s.nominal).collect())
     }
 
+    /// fmi2EnterEventMode (Model Exchange), or fmi3EnterEventMode of an
+    /// FMI 3.0 co-simulation instantiated with `eventModeUsed` (the caller
+    /// checks that flag): from Step Mode (StepComplete) into Event Mode.
     pub fn enter_event_mode(&mut self) -> CallResult<()> {
-        self.require_me("fmi2EnterEventMode")?;
-        self.require(
-            "fmi2EnterEventMode",
-            &[Phase::EventMode, Phase::ContinuousTimeMode],
-        )?;
+        let f = "fmi2EnterEventMode";
+        match self.kind {
+            Kind::ModelExchange => {
+                self.require(f, &[Phase::EventMode, Phase::ContinuousTimeMode])?
+            }
+            Kind::CoSimulation => self.require(f, &[Phase::StepComplete])?,
+        }
         self.phase = Phase::EventMode;
         Ok(())
+    }
+
+    /// fmi3EnterStepMode: co-simulation from Event Mode back to Step Mode.
+    pub fn enter_step_mode(&mut self) -> CallResult<()> {
+        let f = "fmi3EnterStepMode";
+        if self.kind != Kind::CoSimulation {
+            return Err(CallError::new(format!(
+                "{f}: a co-simulation function; this instance is Model Exchange"
+            )));
+        }
+        self.require(f, &[Phase::EventMode])?;
+        self.phase = Phase::StepComplete;
+        Ok(())
+    }
+
+    /// The model's next time event after the current time, if any.
+    pub fn next_time_event(&self) -> Option<f64> {
+        self.model
+            .as_ref()
+            .and_then(|m| m.next_time_event(&self.store, self.time))
     }
 
     /// fmi2NewDiscreteStates: no discrete states; the next time event.
     pub fn new_discrete_states(&mut self) -> CallResult<EventInfo> {
         let f = "fmi2NewDiscreteStates";
-        self.require_me(f)?;
+        // (Event Mode of either interface: co-simulation enters it only
+        // with FMI 3.0's eventModeUsed)
         self.require(f, &[Phase::EventMode])?;
         let m = self.model_or_err(f)?;
         Ok(EventInfo {

@@ -285,7 +285,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 }
 
 /// # Safety
-/// Pointers are not read: the function is not provided.
+/// `vUnknown_ref` and `dvUnknown` point to `nUnknown` values, `vKnown_ref`
+/// and `dvKnown` to `nKnown` (each may be NULL when its count is 0).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
@@ -296,15 +297,26 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (vUnknown_ref, vKnown_ref, dvKnown, dvUnknown);
+    let f = "fmi2GetDirectionalDerivative";
     call(
         c,
-        "fmi2GetDirectionalDerivative",
+        f,
         || format!("nUnknown = {nUnknown}, nKnown = {nKnown}"),
-        |_| {
-            Err(CallError::new(
-                "fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative = false)",
-            ))
+        |inst| {
+            // SAFETY: the arrays and their lengths by the caller's contract
+            let (unknowns, knowns, seed, out) = unsafe {
+                (
+                    slice(vUnknown_ref, nUnknown, "vUnknown_ref")?,
+                    slice(vKnown_ref, nKnown, "vKnown_ref")?,
+                    slice(dvKnown, nKnown, "dvKnown")?,
+                    slice_mut(dvUnknown, nUnknown, "dvUnknown")?,
+                )
+            };
+            let d = inst
+                .slave
+                .directional_derivative(f, unknowns, knowns, seed)?;
+            out.copy_from_slice(&d);
+            Ok(FMI2_OK)
         },
     )
 }

@@ -78,6 +78,9 @@ pub struct Instance {
     /// FMI 3.0 co-simulation with `earlyReturnAllowed`: fmi3DoStep ends a
     /// step at the first physical event inside it.
     pub early_return: bool,
+    /// FMI 3.0 co-simulation with `eventModeUsed`: Event Mode after
+    /// initialisation and after a step that met an event.
+    pub event_mode: bool,
 }
 
 /// An FMU state handed to the host.
@@ -92,6 +95,17 @@ fn category_index(name: &str) -> Option<usize> {
 }
 
 impl Instance {
+    /// Co-simulation Event Mode needs `eventModeUsed` at instantiation
+    /// (Model Exchange always has it).
+    pub fn require_event_mode(&self, fname: &str) -> Result<(), CallError> {
+        if self.slave.kind() == crate::simulation::Kind::CoSimulation && !self.event_mode {
+            return Err(CallError::new(format!(
+                "{fname}: this co-simulation instance was instantiated with eventModeUsed = false: it has no Event Mode (instantiate with eventModeUsed = true to handle events in Event Mode)"
+            )));
+        }
+        Ok(())
+    }
+
     pub fn category_enabled(&self, category: &str) -> bool {
         self.logging_on && category_index(category).is_some_and(|i| self.categories[i])
     }

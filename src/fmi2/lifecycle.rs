@@ -96,6 +96,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             string_buffer: Vec::new(),
             recorder: None,
             early_return: false,
+            event_mode: false,
         });
         inst.log(
             FMI2_OK,

@@ -125,7 +125,28 @@ const MODEL_EXCHANGE_ONLY: &[&str] = &[
 ];
 
 /// The interface `fname` belongs to, None for the common functions.
+/// FMI 3.0 functions whose rule differs from their FMI 2.0 row: the
+/// co-simulation Event Mode (`eventModeUsed`, FMI 3.0 §4.2) is entered from
+/// Step Mode, updated and left with fmi3EnterStepMode; the mask and the
+/// interface (None = both) replace the mapped row's.
+const FMI3_ROWS: &[(&str, Mask, Option<Kind>)] = &[
+    (
+        "fmi3EnterEventMode",
+        EVENT | CONTINUOUS | STEP_COMPLETE,
+        None,
+    ),
+    ("fmi3UpdateDiscreteStates", EVENT, None),
+    ("fmi3EnterStepMode", EVENT, Some(Kind::CoSimulation)),
+];
+
+fn fmi3_row(fname: &str) -> Option<&'static (&'static str, Mask, Option<Kind>)> {
+    FMI3_ROWS.iter().find(|(n, _, _)| *n == fname)
+}
+
 pub fn interface(fname: &str) -> Option<Kind> {
+    if let Some((_, _, kind)) = fmi3_row(fname) {
+        return *kind;
+    }
     let fname = row(fname);
     if CO_SIMULATION_ONLY.contains(&fname) {
         Some(Kind::CoSimulation)
@@ -178,6 +199,9 @@ pub fn row(fname: &str) -> &str {
 
 /// The states in which `fname` is allowed (none for a name not in the table).
 pub fn mask(fname: &str) -> Mask {
+    if let Some((_, m, _)) = fmi3_row(fname) {
+        return *m;
+    }
     let r = row(fname);
     TABLE.iter().find(|(n, _)| *n == r).map_or(0, |(_, m)| *m)
 }

@@ -21,7 +21,6 @@ use std::ffi::CString;
 /// Optional capabilities the modelDescription declares absent: allowed by
 /// the table, answered with fmi2Error and a reason.
 const NOT_PROVIDED: &[&str] = &[
-    "fmi2GetDirectionalDerivative",
     "fmi2GetRealOutputDerivatives",
     "fmi2GetStatus",
     "fmi2GetIntegerStatus",
@@ -103,6 +102,13 @@ fn invoke(fname: &str, c: fmi2Component, model: &str, spare_state: fmi2FMUstate)
         .find(|v| v.causality == Causality::Input)
         .expect("every model has an input");
     let vr = [input.vr];
+    let output = entry
+        .variables
+        .iter()
+        .find(|v| v.causality == Causality::Output)
+        .expect("every model has an output");
+    let out_vr = [output.vr];
+    let seed = [1.0];
     let mut real = [match input.start {
         crate::variables::Start::Real(x) => x,
         _ => 0.0,
@@ -196,11 +202,11 @@ fn invoke(fname: &str, c: fmi2Component, model: &str, spare_state: fmi2FMUstate)
             }
             "fmi2GetDirectionalDerivative" => fmi2GetDirectionalDerivative(
                 c,
-                vr.as_ptr(),
+                out_vr.as_ptr(),
                 1,
                 vr.as_ptr(),
                 1,
-                real.as_ptr(),
+                seed.as_ptr(),
                 real.as_mut_ptr(),
             ),
             "fmi2SetRealInputDerivatives" => {
@@ -622,10 +628,8 @@ fn fmi3_functions_are_checked_against_their_fmi2_rows() {
         ("fmi3GetFloat64", "fmi2GetReal"),
         ("fmi3SetFloat64", "fmi2SetReal"),
         ("fmi3GetInt32", "fmi2GetInteger"),
-        ("fmi3UpdateDiscreteStates", "fmi2NewDiscreteStates"),
         ("fmi3GetContinuousStateDerivatives", "fmi2GetDerivatives"),
         ("fmi3DeserializeFMUState", "fmi2DeSerializeFMUstate"),
-        ("fmi3EnterEventMode", "fmi2EnterEventMode"),
         ("fmi3Terminate", "fmi2Terminate"),
     ] {
         assert_eq!(row(three), two);
@@ -634,10 +638,23 @@ fn fmi3_functions_are_checked_against_their_fmi2_rows() {
             assert_eq!(allowed(three, p), allowed(two, p), "{three} in {p:?}");
         }
     }
-    // FMI 3.0 step mode is the co-simulation stepComplete state; event mode
-    // in co-simulation is never entered (hasEventMode = false)
+    // FMI 3.0 step mode is the co-simulation stepComplete state; Event Mode
+    // belongs to both interfaces (co-simulation with eventModeUsed): entered
+    // from step mode too, updated there, left by fmi3EnterStepMode
     assert!(allowed("fmi3DoStep", Phase::StepComplete));
-    assert_eq!(interface("fmi3EnterEventMode"), Some(Kind::ModelExchange));
+    assert_eq!(interface("fmi3EnterEventMode"), None);
+    assert_eq!(interface("fmi3UpdateDiscreteStates"), None);
+    assert_eq!(interface("fmi3EnterStepMode"), Some(Kind::CoSimulation));
+    for p in ALL_PHASES {
+        let event = p == Phase::EventMode;
+        assert_eq!(allowed("fmi3UpdateDiscreteStates", p), event, "{p:?}");
+        assert_eq!(allowed("fmi3EnterStepMode", p), event, "{p:?}");
+        assert_eq!(
+            allowed("fmi3EnterEventMode", p),
+            allowed("fmi2EnterEventMode", p) || p == Phase::StepComplete,
+            "{p:?}"
+        );
+    }
     // functions without a counterpart: every live state, the body decides
     assert_eq!(row("fmi3GetNumberOfContinuousStates"), "fmi2FreeInstance");
     assert!(!allowed("fmi3GetClock", Phase::Fatal));

@@ -1,6 +1,8 @@
 //! FMI 3.0 co-simulation: fmi3DoStep (with `earlyReturnAllowed` it ends a
-//! step at the first physical event inside it; no event mode, no
-//! intermediate update), step mode, output derivatives (not provided).
+//! step at the first physical event inside it — a state event located by
+//! bisection, a time event exactly; with `eventModeUsed` it asks for Event
+//! Mode after a step that met an event; no intermediate update), step mode,
+//! output derivatives (not provided).
 
 use super::types::*;
 use crate::fmi2::call::call;
@@ -35,6 +37,10 @@ pub unsafe extern "C" fn fmi3DoStep(
                 return Err(CallError::new("fmi3DoStep: an output argument is NULL"));
             }
             let before = inst.slave.solver_stats();
+            // what an event in the step is judged by (eventModeUsed only)
+            let watch = inst
+                .event_mode
+                .then(|| (inst.slave.indicator_values(), inst.slave.next_time_event()));
             let (events, early) = if inst.early_return {
                 inst.slave
                     .do_step_to_event(currentCommunicationPoint, communicationStepSize)?
@@ -45,6 +51,12 @@ pub unsafe extern "C" fn fmi3DoStep(
                 (e, None)
             };
             inst.events(&events);
+            let t1 = inst.slave.time();
+            let event_met = watch.is_some_and(|(z0, te)| {
+                let z1 = inst.slave.indicator_values();
+                let crossed = z0.iter().zip(&z1).any(|(a, b)| (*a > 0.0) != (*b > 0.0));
+                crossed || te.is_some_and(|te| te <= t1 + 4.0 * f64::EPSILON * t1.abs().max(1.0))
+            });
             if inst.recorder.is_some() {
                 let t = inst.slave.time();
                 if let Some(r) = inst.recorder.as_mut() {
@@ -57,14 +69,14 @@ pub unsafe extern "C" fn fmi3DoStep(
             }
             // SAFETY: all four non-NULL and writable by the caller's contract
             unsafe {
-                *eventHandlingNeeded = FMI3_FALSE;
+                *eventHandlingNeeded = if event_met { FMI3_TRUE } else { FMI3_FALSE };
                 *terminateSimulation = FMI3_FALSE;
                 *earlyReturn = if early.is_some() {
                     FMI3_TRUE
                 } else {
                     FMI3_FALSE
                 };
-                *lastSuccessfulTime = inst.slave.time();
+                *lastSuccessfulTime = t1;
             }
             Ok(FMI2_OK)
         },
@@ -75,10 +87,10 @@ pub unsafe extern "C" fn fmi3DoStep(
 /// Any `instance` (registry-checked).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
-    call(instance, "fmi3EnterStepMode", String::new, |_| {
-        Err(CallError::new(
-            "fmi3EnterStepMode: this FMU has no event mode in co-simulation (hasEventMode = false): it is in step mode after fmi3ExitInitializationMode",
-        ))
+    call(instance, "fmi3EnterStepMode", String::new, |inst| {
+        inst.require_event_mode("fmi3EnterStepMode")?;
+        inst.slave.enter_step_mode()?;
+        Ok(FMI2_OK)
     })
 }
 

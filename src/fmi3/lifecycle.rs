@@ -35,6 +35,7 @@ unsafe fn instantiate(
     logMessage: fmi3LogMessageCallback,
     refuse: Option<String>,
     early_return: bool,
+    event_mode: bool,
 ) -> fmi3Instance {
     let r = catch_unwind(AssertUnwindSafe(|| {
         let host = HostLogger::Fmi3 {
@@ -78,6 +79,7 @@ unsafe fn instantiate(
             string_buffer: Vec::new(),
             recorder: None,
             early_return,
+            event_mode,
         });
         inst.log(
             FMI2_OK,
@@ -121,6 +123,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             logMessage,
             None,
             false,
+            false,
         )
     }
 }
@@ -149,9 +152,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         requiredIntermediateVariables,
         intermediateUpdate,
     );
-    let refuse = if eventModeUsed != FMI3_FALSE {
-        Some("eventModeUsed = true, but this FMU has no event mode in co-simulation (hasEventMode = false)".to_string())
-    } else if nRequiredIntermediateVariables > 0 {
+    let refuse = if nRequiredIntermediateVariables > 0 {
         Some(
             "requiredIntermediateVariables given, but this FMU provides no intermediate update"
                 .to_string(),
@@ -172,6 +173,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             logMessage,
             refuse,
             earlyReturnAllowed != FMI3_FALSE,
+            eventModeUsed != FMI3_FALSE,
         )
     }
 }
@@ -204,6 +206,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
             instanceEnvironment,
             logMessage,
             Some("this FMU does not support Scheduled Execution (only Model Exchange and Co-Simulation)".into()),
+            false,
             false,
         )
     }
@@ -271,6 +274,11 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> f
         String::new,
         |inst| {
             inst.slave.exit_initialization_mode()?;
+            if inst.event_mode {
+                // co-simulation with eventModeUsed starts in Event Mode
+                // (the host updates and calls fmi3EnterStepMode)
+                inst.slave.enter_event_mode()?;
+            }
             inst.open_recorder();
             Ok(FMI2_OK)
         },
@@ -282,6 +290,7 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> f
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
     call(instance, "fmi3EnterEventMode", String::new, |inst| {
+        inst.require_event_mode("fmi3EnterEventMode")?;
         ok(inst.slave.enter_event_mode())
     })
 }

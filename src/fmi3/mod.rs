@@ -7,7 +7,8 @@
 //! - `lifecycle.rs`: version, instantiation, initialization, terminate, reset
 //! - `values.rs`: the getters and setters of every FMI 3.0 type
 //! - `fmu_state.rs`, `cosim.rs`, `model_exchange.rs`: as in FMI 2.0
-//! - `unsupported.rs`: clocks, configuration mode, derivatives (refused)
+//! - `derivatives.rs`: directional and adjoint derivatives (exact)
+//! - `unsupported.rs`: clocks, configuration mode, per-element dependencies (refused)
 
 #![allow(non_camel_case_types, non_snake_case, clippy::missing_safety_doc)]
 #![allow(unsafe_code)]
@@ -15,6 +16,7 @@
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 mod cosim;
+mod derivatives;
 mod fmu_state;
 mod lifecycle;
 mod model_exchange;
@@ -23,6 +25,7 @@ mod unsupported;
 mod values;
 
 pub use cosim::*;
+pub use derivatives::*;
 pub use fmu_state::*;
 pub use lifecycle::*;
 pub use model_exchange::*;

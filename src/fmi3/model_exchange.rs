@@ -33,6 +33,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                 "fmi3UpdateDiscreteStates: an output argument is NULL",
             ));
         }
+        inst.require_event_mode("fmi3UpdateDiscreteStates")?;
         let e = inst.slave.new_discrete_states()?;
         // SAFETY: all non-NULL and writable by the caller's contract
         unsafe {

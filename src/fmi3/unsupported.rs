@@ -1,5 +1,5 @@
 //! The FMI 3.0 functions for capabilities this FMU declares absent
-//! (clocks, configuration mode, per-element dependencies, derivatives,
+//! (clocks, configuration mode, per-element dependencies,
 //! scheduled execution): each exported with its signature and answering
 //! fmi3Error with the reason through the host's logger.
 
@@ -49,71 +49,6 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
     );
     call(instance, "fmi3GetVariableDependencies", String::new, |_| {
         Err(CallError::new("fmi3GetVariableDependencies: not provided (providesPerElementDependencies = false; the dependencies are in the modelDescription's ModelStructure)"))
-    })
-}
-
-/// # Safety
-/// No pointer argument is read.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: size_t,
-    knowns: *const fmi3ValueReference,
-    nKnowns: size_t,
-    seed: *const fmi3Float64,
-    nSeed: size_t,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: size_t,
-) -> fmi3Status {
-    let _ = (
-        unknowns,
-        nUnknowns,
-        knowns,
-        nKnowns,
-        seed,
-        nSeed,
-        sensitivity,
-        nSensitivity,
-    );
-    call(
-        instance,
-        "fmi3GetDirectionalDerivative",
-        String::new,
-        |_| {
-            Err(CallError::new("fmi3GetDirectionalDerivative: not provided (providesDirectionalDerivatives = false)"))
-        },
-    )
-}
-
-/// # Safety
-/// No pointer argument is read.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: size_t,
-    knowns: *const fmi3ValueReference,
-    nKnowns: size_t,
-    seed: *const fmi3Float64,
-    nSeed: size_t,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: size_t,
-) -> fmi3Status {
-    let _ = (
-        unknowns,
-        nUnknowns,
-        knowns,
-        nKnowns,
-        seed,
-        nSeed,
-        sensitivity,
-        nSensitivity,
-    );
-    call(instance, "fmi3GetAdjointDerivative", String::new, |_| {
-        Err(CallError::new(
-            "fmi3GetAdjointDerivative: not provided (providesAdjointDerivatives = false)",
-        ))
     })
 }
 

@@ -1,0 +1,101 @@
+//! fmi3GetDirectionalDerivative and fmi3GetAdjointDerivative: the exact
+//! partial derivatives of `crate::simulation` (forward-mode automatic
+//! differentiation of the model's right-hand side and outputs). Every
+//! variable is a scalar, so a seed has one value per known (per unknown for
+//! the adjoint) and a sensitivity one per unknown (per known).
+
+use super::types::*;
+use crate::fmi2::call::{call, slice, slice_mut};
+use crate::fmi2::types::FMI2_OK;
+use crate::simulation::CallError;
+use libc::size_t;
+
+fn check_len(f: &str, what: &str, n: size_t, expected: size_t, of: &str) -> Result<(), CallError> {
+    if n == expected {
+        Ok(())
+    } else {
+        Err(CallError::new(format!(
+            "{f}: {what} = {n}, but the {expected} {of} are scalars: one value each"
+        )))
+    }
+}
+
+/// # Safety
+/// `unknowns` points to `nUnknowns` value references, `knowns` to
+/// `nKnowns`, `seed` to `nSeed` values and `sensitivity` to `nSensitivity`
+/// writable values (NULL allowed with a count of 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: size_t,
+    knowns: *const fmi3ValueReference,
+    nKnowns: size_t,
+    seed: *const fmi3Float64,
+    nSeed: size_t,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: size_t,
+) -> fmi3Status {
+    let f = "fmi3GetDirectionalDerivative";
+    call(
+        instance,
+        f,
+        || format!("nUnknowns = {nUnknowns}, nKnowns = {nKnowns}"),
+        |inst| {
+            check_len(f, "nSeed", nSeed, nKnowns, "knowns")?;
+            check_len(f, "nSensitivity", nSensitivity, nUnknowns, "unknowns")?;
+            // SAFETY: the arrays and their lengths by the caller's contract
+            let (u, k, s, out) = unsafe {
+                (
+                    slice(unknowns, nUnknowns, "unknowns")?,
+                    slice(knowns, nKnowns, "knowns")?,
+                    slice(seed, nSeed, "seed")?,
+                    slice_mut(sensitivity, nSensitivity, "sensitivity")?,
+                )
+            };
+            let d = inst.slave.directional_derivative(f, u, k, s)?;
+            out.copy_from_slice(&d);
+            Ok(FMI2_OK)
+        },
+    )
+}
+
+/// # Safety
+/// `unknowns` points to `nUnknowns` value references, `knowns` to
+/// `nKnowns`, `seed` to `nSeed` values and `sensitivity` to `nSensitivity`
+/// writable values (NULL allowed with a count of 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: size_t,
+    knowns: *const fmi3ValueReference,
+    nKnowns: size_t,
+    seed: *const fmi3Float64,
+    nSeed: size_t,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: size_t,
+) -> fmi3Status {
+    let f = "fmi3GetAdjointDerivative";
+    call(
+        instance,
+        f,
+        || format!("nUnknowns = {nUnknowns}, nKnowns = {nKnowns}"),
+        |inst| {
+            check_len(f, "nSeed", nSeed, nUnknowns, "unknowns")?;
+            check_len(f, "nSensitivity", nSensitivity, nKnowns, "knowns")?;
+            // SAFETY: the arrays and their lengths by the caller's contract
+            let (u, k, s, out) = unsafe {
+                (
+                    slice(unknowns, nUnknowns, "unknowns")?,
+                    slice(knowns, nKnowns, "knowns")?,
+                    slice(seed, nSeed, "seed")?,
+                    slice_mut(sensitivity, nSensitivity, "sensitivity")?,
+                )
+            };
+            let d = inst.slave.adjoint_derivative(f, u, k, s)?;
+            out.copy_from_slice(&d);
+            Ok(FMI2_OK)
+        },
+    )
+}
