@@ -176,3 +176,88 @@ def test_early_return_ends_the_step_where_the_spool_reaches_its_stop(tmp_path):
     assert not early and t_end == pytest.approx(0.05)
     s.terminate()
     s.freeInstance()
+
+
+def _cs3(tmp_path, model, name, **flags):
+    path = FMI3_DIR / f"{model}.fmu"
+    md = read_model_description(str(path))
+    unzipped = extract(str(path), str(tmp_path / name))
+    s = FMU3Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName=name)
+    s.instantiate(**flags)
+    return s, {v.name: v.valueReference for v in md.modelVariables}
+
+
+def _update_and_step(s):
+    """Event Mode → fmi3UpdateDiscreteStates until settled → Step Mode; the next time event."""
+    need, terminate, _, changed, defined, t_next = s.updateDiscreteStates()
+    assert not need and not terminate and not changed, "no discrete states: one update settles"
+    s.enterStepMode()
+    return t_next if defined else None
+
+
+def test_event_mode_in_co_simulation(tmp_path):
+    from fmpy.fmi1 import FMICallException
+
+    s, vr = _cs3(tmp_path, "ServoValve", "ev", eventModeUsed=True, earlyReturnAllowed=True)
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    # with eventModeUsed the FMU starts in Event Mode: no step before fmi3EnterStepMode
+    with pytest.raises(FMICallException):
+        s.doStep(0.0, 1e-3)
+    assert _update_and_step(s) is None
+    s.setFloat64([vr["i_diff"]], [50e-3])
+    event, _, early, t_event = s.doStep(0.0, 0.05)
+    assert event and early and 0.0 < t_event < 0.05
+    (y, stop) = s.getFloat64([vr["y_spool"], vr["spool_stop"]])
+    assert y == pytest.approx(stop, abs=1e-9)
+    # a step in Event Mode is refused; the host updates and returns to Step Mode
+    s.enterEventMode()
+    with pytest.raises(FMICallException):
+        s.doStep(t_event, 1e-3)
+    s.setFloat64([vr["i_diff"]], [50e-3])  # inputs may be set in Event Mode
+    _update_and_step(s)
+    # a step without a crossing asks for no event handling
+    event, _, early, t = s.doStep(t_event, 1e-3)
+    assert not early and t == pytest.approx(t_event + 1e-3)
+    assert not event
+    s.terminate()
+    s.freeInstance()
+    # without eventModeUsed: no Event Mode in co-simulation, and never asked for
+    s, vr = _cs3(tmp_path, "ServoValve", "noev", earlyReturnAllowed=True)
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    s.setFloat64([vr["i_diff"]], [50e-3])
+    event, _, early, _ = s.doStep(0.0, 0.05)
+    assert early and not event
+    with pytest.raises(FMICallException):
+        s.enterEventMode()
+    with pytest.raises(FMICallException):
+        s.enterStepMode()
+    s.terminate()
+    s.freeInstance()
+
+
+def test_time_event_ends_the_step_exactly_and_asks_for_event_mode(tmp_path):
+    # the axis's built-in cut at t_cut_step inside a 10 ms step
+    t_cut = 0.2505
+    s, vr = _cs3(tmp_path, "FeedAxis", "cut", eventModeUsed=True, earlyReturnAllowed=True)
+    s.setFloat64([vr["F_cut_step"], vr["t_cut_step"]], [500.0, t_cut])
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    assert _update_and_step(s) == t_cut, "the time event is announced in Event Mode"
+    t = 0.0
+    while t < 0.25 - 1e-12:
+        event, _, early, t = s.doStep(t, 0.01)
+        assert not event and not early
+    event, _, early, t = s.doStep(t, 0.01)
+    assert event and early and t == pytest.approx(t_cut, abs=1e-12)
+    (f_before,) = s.getFloat64([vr["F_cut_total"]])
+    s.enterEventMode()
+    assert _update_and_step(s) is None, "no time event after the cut"
+    event, _, early, t2 = s.doStep(t, 0.26 - t)
+    (f_after,) = s.getFloat64([vr["F_cut_total"]])
+    assert not early and t2 == pytest.approx(0.26)
+    assert f_after == pytest.approx(500.0) and f_before in (0.0, 500.0)
+    s.terminate()
+    s.freeInstance()
