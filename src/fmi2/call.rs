@@ -80,7 +80,14 @@ pub fn call(
         }
         let status = match f(inst) {
             Ok(s) => s,
-            Err(e) => {
+            Err(mut e) => {
+                // an FMI 3.0 call answered by a shared body names itself
+                if fname.starts_with("fmi3") {
+                    let two = state_table::row(fname);
+                    if let Some(rest) = e.message.strip_prefix(two) {
+                        e.message = format!("{fname}{rest}");
+                    }
+                }
                 inst.record_text("ERROR", format!("{fname}: {}", e.message));
                 if e.fatal {
                     inst.slave.mark_fatal();

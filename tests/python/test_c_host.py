@@ -384,3 +384,63 @@ def test_thousand_instances_leave_nothing_behind_under_valgrind(recording, loop_
 
         rc, out = verify(tmp_path / "loop.rrd")
         assert rc == 0, out
+
+
+# ---------------------------------------------------------------- FMI 3.0
+
+
+HOST3_C = HOST_C.parent / "host3.c"
+
+
+def test_fmi3_c_host_reproduces_fmi2(gcc, fmpy_c_code, include_dir, servo_md, servo_unzipped, servo_vr, tmp_path):
+    """host3.c, compiled against hydroservo_fmi3.h and the official
+    fmi3Functions.h, loads the FMI 3.0 archive's binary through the official
+    fmi3…TYPE pointers and runs the 10 mA step with eventModeUsed and
+    earlyReturnAllowed: the same numbers as fmpy on the FMI 2.0 FMU, bit for
+    bit (no event at 10 mA, so no step is split), the exact dQ_A/dp_A,
+    and a refused call logged through fmi3LogMessageCallback."""
+    from fmpy import extract, read_model_description
+
+    exe = tmp_path / "host3"
+    r = compile_c(gcc, [*CFLAGS, *includes(fmpy_c_code, include_dir), str(HOST3_C), "-o", str(exe), "-ldl"], tmp_path)
+    assert r.returncode == 0, f"host3.c does not build:\n{r.stderr}"
+    path = FMU_DIR / "fmi3" / "ServoValve.fmu"
+    md3 = read_model_description(str(path))
+    d = pathlib.Path(extract(str(path), str(tmp_path / "sv3")))
+    lib = d / "binaries" / "x86_64-linux" / f"{md3.coSimulation.modelIdentifier}.so"
+    vr = servo_vr
+    r = subprocess.run([str(exe), str(lib), md3.guid, str(d / "resources") + "/", str(vr["i_diff"]),
+                        str(vr["y_spool"]), str(vr["Q_A"]), str(vr["p_A"])],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, f"host3 exited {r.returncode}\n{r.stdout[-2000:]}\n{r.stderr}"
+    lines = r.stdout.splitlines()
+    assert lines[0] == "version 3.0" and lines[-1] == "done"
+    assert "events 0" in lines
+    assert any(ln.startswith("log [3|logStatusError] fmi3DoStep") for ln in lines), r.stdout[-2000:]
+    steps = [tuple(map(float, ln.split()[1:])) for ln in lines if ln.startswith("step ")]
+    assert len(steps) == N_STEPS
+    ref = fmpy_reference(servo_md, servo_unzipped, vr)
+    assert [s[1:] for s in steps] == ref, "FMI 3.0 co-simulation is FMI 2.0 co-simulation, bit for bit"
+    (dq,) = [float(ln.split()[1]) for ln in lines if ln.startswith("dQdp ")]
+    # against a central difference of Q_A in the load pressure at the same point (FMI 2.0, fmpy)
+    s = new_slave(servo_md, servo_unzipped, name="cd")
+    try:
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        for k in range(N_STEPS):
+            if k == K_STEP:
+                s.setReal([vr["i_diff"]], [I_STEP])
+            s.doStep(k * H, H)
+        (p0,) = s.getReal([vr["p_A"]])
+        h = 1e-6 * p0
+        q = []
+        for p in (h, -h, h / 2, -h / 2):
+            s.setReal([vr["p_A"]], [p0 + p])
+            q.append(s.getReal([vr["Q_A"]])[0])
+        d1, d2 = (q[0] - q[1]) / (2 * h), (q[2] - q[3]) / h
+        cd = (4 * d2 - d1) / 3
+    finally:
+        s.freeInstance()
+    assert dq < 0, "a load pressure at A reduces the flow out of A"
+    assert dq == pytest.approx(cd, rel=1e-6), (dq, cd)

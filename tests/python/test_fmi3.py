@@ -261,3 +261,55 @@ def test_time_event_ends_the_step_exactly_and_asks_for_event_mode(tmp_path):
     assert f_after == pytest.approx(500.0) and f_before in (0.0, 500.0)
     s.terminate()
     s.freeInstance()
+
+
+def test_fmi3_bad_calls_are_refused_with_the_reason_and_change_nothing(tmp_path):
+    """As for FMI 2.0: NULL, NaN, a fixed parameter after initialisation, a
+    corrupt serialized state, a derivative of a non-output — each fmi3Error
+    with the reason through fmi3LogMessageCallback, the instance unchanged
+    and usable."""
+    import ctypes
+
+    from fmpy.fmi1 import FMICallException
+
+    path = FMI3_DIR / "ServoValve.fmu"
+    md = read_model_description(str(path))
+    unzipped = extract(str(path), str(tmp_path / "bad3"))
+    messages = []
+
+    def log(env, status, category, message):
+        messages.append((status, message.decode()))
+
+    s = FMU3Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="bad3")
+    s.instantiate(logMessage=log)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s.enterInitializationMode(startTime=0.0)
+    s.exitInitializationMode()
+    s.setFloat64([vr["i_diff"]], [5e-3])
+    s.doStep(0.0, 1e-3)
+    before = s.getFloat64([vr["i_diff"], vr["rel_tol"], vr["y_spool"]])
+    state = s.getFMUState()
+
+    def refused(call, *needles):
+        n = len(messages)
+        with pytest.raises(FMICallException):
+            call()
+        new = [m for st, m in messages[n:] if st == 3]
+        assert new and all(x in new[-1] for x in needles), (needles, messages[n:])
+
+    one = (ctypes.c_uint * 1)(vr["i_diff"])
+    refused(lambda: s.fmi3GetFloat64(s.component, one, 1, None, 1), "NULL")
+    refused(lambda: s.setFloat64([vr["i_diff"]], [float("nan")]), "i_diff")
+    refused(lambda: s.setFloat64([vr["rel_tol"]], [1e-8]), "rel_tol")
+    refused(lambda: s.deserializeFMUState(b"\x00garbage" * 8), "fmi3DeserializeFMUState")
+    refused(lambda: s.getDirectionalDerivative([vr["i_diff"]], [vr["i_diff"]], [1.0]),
+            "fmi3GetDirectionalDerivative", "neither")
+    assert s.getFloat64([vr["i_diff"], vr["rel_tol"], vr["y_spool"]]) == before, "a refused call changes nothing"
+    # and the instance goes on: a step, then back to the saved state, bit for bit
+    s.doStep(1e-3, 1e-3)
+    s.setFMUState(state)
+    assert s.getFloat64([vr["i_diff"], vr["rel_tol"], vr["y_spool"]]) == before
+    s.freeFMUState(state)
+    s.terminate()
+    s.freeInstance()
