@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{6ddc2f0e-d825-7d2e-36fa-0807d7d86278}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{7b2b2ec0-4219-0be7-76b3-d7c6955c31dc}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="7">
   <ModelExchange modelIdentifier="ServoValve" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ServoValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -237,205 +237,202 @@
       <Real min="0" max="1" start="0.028"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="v_stick" valueReference="35" description="Regularisation velocity of the Coulomb friction (creep speed scale when stuck)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="5e-7"/>
-    </ScalarVariable>
-    <!-- index 37 -->
-    <ScalarVariable name="kinetic_ratio" valueReference="36" description="Kinetic (sliding) friction as a fraction of the static (breakaway) friction" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kinetic_ratio" valueReference="35" description="Kinetic (sliding) friction as a fraction of the static (breakaway) friction" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.3"/>
     </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="v_stribeck" valueReference="37" description="Stribeck velocity: the friction falls from static to kinetic over this sliding speed" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 37 -->
+    <ScalarVariable name="v_stribeck" valueReference="36" description="Stribeck velocity: the friction falls from static to kinetic over this sliding speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.005"/>
     </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="spool_stop" valueReference="38" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 38 -->
+    <ScalarVariable name="spool_stop" valueReference="37" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00025"/>
     </ScalarVariable>
-    <!-- index 40 -->
-    <ScalarVariable name="bulk_modulus" valueReference="39" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 39 -->
+    <ScalarVariable name="bulk_modulus" valueReference="38" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" start="1400000000"/>
     </ScalarVariable>
-    <!-- index 41 -->
-    <ScalarVariable name="chamber_volume" valueReference="40" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 40 -->
+    <ScalarVariable name="chamber_volume" valueReference="39" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="cm3" start="3e-7"/>
     </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="port_width_w" valueReference="41" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 41 -->
+    <ScalarVariable name="port_width_w" valueReference="40" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.021"/>
     </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="lap" valueReference="42" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 42 -->
+    <ScalarVariable name="lap" valueReference="41" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-0.0002" max="0.0002" start="0"/>
     </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="radial_clearance" valueReference="43" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 43 -->
+    <ScalarVariable name="radial_clearance" valueReference="42" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" start="2e-6"/>
     </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="Cd_main" valueReference="44" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 44 -->
+    <ScalarVariable name="Cd_main" valueReference="43" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact">
       <Real max="1" start="0.61"/>
     </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="lin_flapper_fn" valueReference="45" description="Linear theory, eq. (24): flapper natural frequency sqrt((kP - magnetic spring)/J)/(2 pi)" causality="calculatedParameter" variability="fixed">
+    <!-- index 45 -->
+    <ScalarVariable name="lin_flapper_fn" valueReference="44" description="Linear theory, eq. (24): flapper natural frequency sqrt((kP - magnetic spring)/J)/(2 pi)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="lin_flapper_zeta" valueReference="46" description="Linear theory, eq. (24): flapper damping ratio" causality="calculatedParameter" variability="fixed">
+    <!-- index 46 -->
+    <ScalarVariable name="lin_flapper_zeta" valueReference="45" description="Linear theory, eq. (24): flapper damping ratio" causality="calculatedParameter" variability="fixed">
       <Real/>
     </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="lin_spool_k" valueReference="47" description="Linear theory, eq. (41): hydraulic spool stiffness A ps / Y" causality="calculatedParameter" variability="fixed">
+    <!-- index 47 -->
+    <ScalarVariable name="lin_spool_k" valueReference="46" description="Linear theory, eq. (41): hydraulic spool stiffness A ps / Y" causality="calculatedParameter" variability="fixed">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="lin_spool_c" valueReference="48" description="Linear theory, eq. (41): spool damping b + A^2 sqrt(rho ps)/(pi alpha1 d1 X)" causality="calculatedParameter" variability="fixed">
+    <!-- index 48 -->
+    <ScalarVariable name="lin_spool_c" valueReference="47" description="Linear theory, eq. (41): spool damping b + A^2 sqrt(rho ps)/(pi alpha1 d1 X)" causality="calculatedParameter" variability="fixed">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable name="lin_gain_y_per_i" valueReference="49" description="Linear theory, eqs. (24)(25)(41) = printed (43)/X: static spool displacement per differential current" causality="calculatedParameter" variability="fixed">
+    <!-- index 49 -->
+    <ScalarVariable name="lin_gain_y_per_i" valueReference="48" description="Linear theory, eqs. (24)(25)(41) = printed (43)/X: static spool displacement per differential current" causality="calculatedParameter" variability="fixed">
       <Real unit="m/A" displayUnit="um/mA"/>
     </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="x_flapper" valueReference="49" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="x_flapper" valueReference="50" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous">
+    <ScalarVariable name="y_spool" valueReference="50" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="y_spool" valueReference="51" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 53 -->
-    <ScalarVariable name="v_spool" valueReference="52" description="Spool velocity" causality="output" variability="continuous">
+    <ScalarVariable name="v_spool" valueReference="51" description="Spool velocity" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="p_nozzle_left" valueReference="52" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="p_nozzle_left" valueReference="53" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous">
+    <ScalarVariable name="p_nozzle_right" valueReference="53" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="p_nozzle_right" valueReference="54" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="kgf/cm2"/>
+    <ScalarVariable name="Q_A" valueReference="54" description="Flow out of port A into the load" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="Q_A" valueReference="55" description="Flow out of port A into the load" causality="output" variability="continuous">
+    <ScalarVariable name="Q_B" valueReference="55" description="Flow out of port B into the load" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="Q_B" valueReference="56" description="Flow out of port B into the load" causality="output" variability="continuous">
+    <ScalarVariable name="Q_pilot" valueReference="56" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="Q_pilot" valueReference="57" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous">
+    <ScalarVariable name="Q_supply" valueReference="57" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="Q_supply" valueReference="58" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="F_magnetic" valueReference="58" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="F_magnetic" valueReference="59" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous">
+    <ScalarVariable name="F_pole_1" valueReference="59" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="F_pole_1" valueReference="60" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous">
+    <ScalarVariable name="F_pole_2" valueReference="60" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="F_pole_2" valueReference="61" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous">
-      <Real unit="N" displayUnit="kgf"/>
-    </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="i_magnetic" valueReference="62" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous">
+    <ScalarVariable name="i_magnetic" valueReference="61" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous">
       <Real unit="A" displayUnit="mA"/>
     </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="F_friction" valueReference="63" description="Coulomb friction force on the spool" causality="output" variability="continuous">
+    <!-- index 63 -->
+    <ScalarVariable name="F_friction" valueReference="62" description="Coulomb friction force on the spool" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="state.theta" valueReference="64" description="Armature/flapper rotation angle θ (x_flapper = l_f θ)" causality="local" variability="continuous" initial="calculated">
+    <!-- index 64 -->
+    <ScalarVariable name="state.theta" valueReference="63" description="Armature/flapper rotation angle θ (x_flapper = l_f θ)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad" nominal="0.001"/>
     </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="state.omega" valueReference="65" description="Armature angular velocity dθ/dt" causality="local" variability="continuous" initial="calculated">
+    <!-- index 65 -->
+    <ScalarVariable name="state.omega" valueReference="64" description="Armature angular velocity dθ/dt" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" nominal="1"/>
     </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="state.y" valueReference="66" description="Spool displacement y" causality="local" variability="continuous" initial="calculated">
+    <!-- index 66 -->
+    <ScalarVariable name="state.y" valueReference="65" description="Spool displacement y" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" nominal="0.0001"/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="state.v" valueReference="67" description="Spool velocity dy/dt" causality="local" variability="continuous" initial="calculated">
+    <!-- index 67 -->
+    <ScalarVariable name="state.v" valueReference="66" description="Spool velocity dy/dt" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="state.i_m" valueReference="68" description="Magnetising current after the iron&apos;s hysteresis" causality="local" variability="continuous" initial="calculated">
+    <!-- index 68 -->
+    <ScalarVariable name="state.i_m" valueReference="67" description="Magnetising current after the iron&apos;s hysteresis" causality="local" variability="continuous" initial="calculated">
       <Real unit="A" nominal="0.01"/>
     </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="state.p_0" valueReference="68" description="Left nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="state.p_0" valueReference="69" description="Left nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.p_0r" valueReference="69" description="Right nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="state.p_0r" valueReference="70" description="Right nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa" nominal="1000000"/>
+    <ScalarVariable name="der(state.theta)" valueReference="70" description="Time derivative of state.theta" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="64"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="der(state.theta)" valueReference="71" description="Time derivative of state.theta" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.omega)" valueReference="71" description="Time derivative of state.omega" causality="local" variability="continuous" initial="calculated">
       <Real derivative="65"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="der(state.omega)" valueReference="72" description="Time derivative of state.omega" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.y)" valueReference="72" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated">
       <Real derivative="66"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="der(state.y)" valueReference="73" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.v)" valueReference="73" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated">
       <Real derivative="67"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="der(state.v)" valueReference="74" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.i_m)" valueReference="74" description="Time derivative of state.i_m" causality="local" variability="continuous" initial="calculated">
       <Real derivative="68"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="der(state.i_m)" valueReference="75" description="Time derivative of state.i_m" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.p_0)" valueReference="75" description="Time derivative of state.p_0" causality="local" variability="continuous" initial="calculated">
       <Real derivative="69"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="der(state.p_0)" valueReference="76" description="Time derivative of state.p_0" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.p_0r)" valueReference="76" description="Time derivative of state.p_0r" causality="local" variability="continuous" initial="calculated">
       <Real derivative="70"/>
-    </ScalarVariable>
-    <!-- index 78 -->
-    <ScalarVariable name="der(state.p_0r)" valueReference="77" description="Time derivative of state.p_0r" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="71"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="51" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="2 3 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="2 3 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="2 3 4 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="2 3 5 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="2 3 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="2 3 4 5 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="2 3 65 66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="2 3 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="2 3 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="2 3 4 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="2 3 5 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="2 3 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="2 3 4 5 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="2 3 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="72" dependencies="66" dependenciesKind="dependent"/>
-      <Unknown index="73" dependencies="65 66 69" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="74" dependencies="68" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="2 3 65 67 68 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="1 69" dependenciesKind="dependent dependent"/>
-      <Unknown index="77" dependencies="2 3 65 67 68 70" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="78" dependencies="2 3 65 67 68 71" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="65" dependenciesKind="dependent"/>
+      <Unknown index="72" dependencies="64 65 68" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="73" dependencies="67" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="2 3 64 66 67 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="1 68" dependenciesKind="dependent dependent"/>
+      <Unknown index="76" dependencies="2 3 64 66 67 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="2 3 64 66 67 70" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
+      <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
@@ -468,7 +465,6 @@
       <Unknown index="75"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
-      <Unknown index="78"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -180,6 +180,14 @@ pub trait Model: Sized + Clone + Serialize + DeserializeOwned + Send + 'static {
     /// The event indicators at `t` (as many as [`Model::EVENT_INDICATORS`]).
     fn event_indicators(&self, store: &Store, t: f64) -> Vec<f64>;
 
+    /// Event Mode (Model Exchange's fmi2NewDiscreteStates, FMI 3.0's
+    /// fmi3UpdateDiscreteStates): switch the model's discrete states (the
+    /// spool's stick/slip state) for the current continuous state; true when
+    /// that changed the continuous state (the host must re-read it).
+    fn update_discrete_states(&mut self, _store: &Store, _t: f64) -> bool {
+        false
+    }
+
     /// After an accepted step of the host's integrator (Model Exchange) at
     /// `t`: the physical events since the last one, as `do_step` reports them.
     fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>);

@@ -64,6 +64,9 @@ pub enum Kind {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EventInfo {
     pub next_event_time: Option<f64>,
+    /// The update changed the continuous states (a stick/slip switch set
+    /// the spool velocity to 0): the host re-reads them.
+    pub values_changed: bool,
 }
 
 /// Why a call was refused; `fatal` asks the host to stop using the instance.
@@ -838,9 +841,19 @@ impl<M: Model> Simulation<M> {
         // (Event Mode of either interface: co-simulation enters it only
         // with FMI 3.0's eventModeUsed)
         self.require(f, &[Phase::EventMode])?;
-        let m = self.model_or_err(f)?;
+        let time = self.time;
+        let Some(m) = self.model.as_mut() else {
+            return Err(CallError::new(format!(
+                "{f}: the model is not initialised yet"
+            )));
+        };
+        let values_changed = m.update_discrete_states(&self.store, time);
+        if values_changed {
+            self.outputs_dirty = true;
+        }
         Ok(EventInfo {
-            next_event_time: m.next_time_event(&self.store, self.time),
+            next_event_time: m.next_time_event(&self.store, time),
+            values_changed,
         })
     }
 

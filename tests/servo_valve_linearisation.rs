@@ -6,7 +6,7 @@
 //! state is used as the input current (its play band has no small-signal gain).
 
 use hydroservo::models::servo_valve::params::ValveParams;
-use hydroservo::models::servo_valve::{pilot, Inputs, ValveOde, N, V, VARIABLES};
+use hydroservo::models::servo_valve::{pilot, Friction, Inputs, ValveOde, N, V, VARIABLES};
 use hydroservo::solver::OdeSystem;
 use hydroservo::units::MU0;
 use hydroservo::variables::Store;
@@ -65,7 +65,12 @@ fn null_pressure_is_half_supply_by_design_rule_40() {
 #[test]
 fn flapper_linearisation_matches_eq_24() {
     let (p, u) = setup();
-    let ode = ValveOde { p: &p, u, t0: 0.0 };
+    let ode = ValveOde {
+        p: &p,
+        u,
+        t0: 0.0,
+        friction: Friction::Sliding(1.0),
+    };
     let x0 = SVector::<f64, N>::zeros();
     let j = jacobian(&ode, &x0);
     let k_phi = 1.0 / (2.0 * MU0 * p.s_pole);
@@ -89,7 +94,12 @@ fn flapper_linearisation_matches_eq_24() {
 #[test]
 fn spool_linearisation_matches_eq_41() {
     let (p, u) = setup();
-    let ode = ValveOde { p: &p, u, t0: 0.0 };
+    let ode = ValveOde {
+        p: &p,
+        u,
+        t0: 0.0,
+        friction: Friction::Sliding(1.0),
+    };
     let x0 = SVector::<f64, N>::zeros();
     let j = jacobian(&ode, &x0);
     let ps = u.ps;
@@ -123,7 +133,12 @@ fn spool_linearisation_matches_eq_41() {
 #[test]
 fn current_to_spool_matches_eq_43_and_the_100_hz_break() {
     let (p, u) = setup();
-    let ode = ValveOde { p: &p, u, t0: 0.0 };
+    let ode = ValveOde {
+        p: &p,
+        u,
+        t0: 0.0,
+        friction: Friction::Sliding(1.0),
+    };
     let x0 = SVector::<f64, N>::zeros();
     let j = jacobian(&ode, &x0);
     let k_phi = 1.0 / (2.0 * MU0 * p.s_pole);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ServoValve" instantiationToken="{6ddc2f0e-d825-7d2e-36fa-0807d7d86278}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="ServoValve" instantiationToken="{7b2b2ec0-4219-0be7-76b3-d7c6955c31dc}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="ServoValve" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="ServoValve" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true"/>
   <UnitDefinitions>
@@ -137,79 +137,80 @@
     <Float64 name="spool_mass_m" valueReference="32" description="Spool mass m, eq. (30)" causality="parameter" variability="fixed" initial="exact" unit="kg" displayUnit="g" start="0.0055"/>
     <Float64 name="spool_damping_b" valueReference="33" description="Spool viscous coefficient b (oil shear in the 5 um radial clearance), eq. (30)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" start="1"/>
     <Float64 name="lock_friction" valueReference="34" description="Coulomb (hydraulic-lock) friction of the spool as a fraction of A*(p_S - p_T): causes the +-2 mA dead band" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.028"/>
-    <Float64 name="v_stick" valueReference="35" description="Regularisation velocity of the Coulomb friction (creep speed scale when stuck)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="5e-7"/>
-    <Float64 name="kinetic_ratio" valueReference="36" description="Kinetic (sliding) friction as a fraction of the static (breakaway) friction" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.3"/>
-    <Float64 name="v_stribeck" valueReference="37" description="Stribeck velocity: the friction falls from static to kinetic over this sliding speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0.005"/>
-    <Float64 name="spool_stop" valueReference="38" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" start="0.00025"/>
-    <Float64 name="bulk_modulus" valueReference="39" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact" unit="Pa" displayUnit="bar" start="1400000000"/>
-    <Float64 name="chamber_volume" valueReference="40" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact" unit="m3" displayUnit="cm3" start="3e-7"/>
-    <Float64 name="port_width_w" valueReference="41" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" start="0.021"/>
-    <Float64 name="lap" valueReference="42" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" min="-0.0002" max="0.0002" start="0"/>
-    <Float64 name="radial_clearance" valueReference="43" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" start="2e-6"/>
-    <Float64 name="Cd_main" valueReference="44" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact" max="1" start="0.61"/>
-    <Float64 name="lin_flapper_fn" valueReference="45" description="Linear theory, eq. (24): flapper natural frequency sqrt((kP - magnetic spring)/J)/(2 pi)" causality="calculatedParameter" variability="fixed" unit="Hz"/>
-    <Float64 name="lin_flapper_zeta" valueReference="46" description="Linear theory, eq. (24): flapper damping ratio" causality="calculatedParameter" variability="fixed"/>
-    <Float64 name="lin_spool_k" valueReference="47" description="Linear theory, eq. (41): hydraulic spool stiffness A ps / Y" causality="calculatedParameter" variability="fixed" unit="N/m"/>
-    <Float64 name="lin_spool_c" valueReference="48" description="Linear theory, eq. (41): spool damping b + A^2 sqrt(rho ps)/(pi alpha1 d1 X)" causality="calculatedParameter" variability="fixed" unit="N.s/m"/>
-    <Float64 name="lin_gain_y_per_i" valueReference="49" description="Linear theory, eqs. (24)(25)(41) = printed (43)/X: static spool displacement per differential current" causality="calculatedParameter" variability="fixed" unit="m/A" displayUnit="um/mA"/>
-    <Float64 name="x_flapper" valueReference="50" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous" unit="m" displayUnit="um"/>
-    <Float64 name="y_spool" valueReference="51" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous" unit="m" displayUnit="um"/>
-    <Float64 name="v_spool" valueReference="52" description="Spool velocity" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s"/>
-    <Float64 name="p_nozzle_left" valueReference="53" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous" unit="Pa" displayUnit="kgf/cm2"/>
-    <Float64 name="p_nozzle_right" valueReference="54" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous" unit="Pa" displayUnit="kgf/cm2"/>
-    <Float64 name="Q_A" valueReference="55" description="Flow out of port A into the load" causality="output" variability="continuous" unit="m3/s" displayUnit="L/min"/>
-    <Float64 name="Q_B" valueReference="56" description="Flow out of port B into the load" causality="output" variability="continuous" unit="m3/s" displayUnit="L/min"/>
-    <Float64 name="Q_pilot" valueReference="57" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous" unit="m3/s" displayUnit="L/min"/>
-    <Float64 name="Q_supply" valueReference="58" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous" unit="m3/s" displayUnit="L/min"/>
-    <Float64 name="F_magnetic" valueReference="59" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous" unit="N" displayUnit="kgf"/>
-    <Float64 name="F_pole_1" valueReference="60" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous" unit="N" displayUnit="kgf"/>
-    <Float64 name="F_pole_2" valueReference="61" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous" unit="N" displayUnit="kgf"/>
-    <Float64 name="i_magnetic" valueReference="62" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous" unit="A" displayUnit="mA"/>
-    <Float64 name="F_friction" valueReference="63" description="Coulomb friction force on the spool" causality="output" variability="continuous" unit="N" displayUnit="kgf"/>
-    <Float64 name="state.theta" valueReference="64" description="Armature/flapper rotation angle θ (x_flapper = l_f θ)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.001"/>
-    <Float64 name="state.omega" valueReference="65" description="Armature angular velocity dθ/dt" causality="local" variability="continuous" initial="calculated" unit="rad/s" nominal="1"/>
-    <Float64 name="state.y" valueReference="66" description="Spool displacement y" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.0001"/>
-    <Float64 name="state.v" valueReference="67" description="Spool velocity dy/dt" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="state.i_m" valueReference="68" description="Magnetising current after the iron&apos;s hysteresis" causality="local" variability="continuous" initial="calculated" unit="A" nominal="0.01"/>
-    <Float64 name="state.p_0" valueReference="69" description="Left nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.p_0r" valueReference="70" description="Right nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated" unit="Pa" nominal="1000000"/>
-    <Float64 name="der(state.theta)" valueReference="71" description="Time derivative of state.theta" causality="local" variability="continuous" initial="calculated" derivative="64"/>
-    <Float64 name="der(state.omega)" valueReference="72" description="Time derivative of state.omega" causality="local" variability="continuous" initial="calculated" derivative="65"/>
-    <Float64 name="der(state.y)" valueReference="73" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated" derivative="66"/>
-    <Float64 name="der(state.v)" valueReference="74" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated" derivative="67"/>
-    <Float64 name="der(state.i_m)" valueReference="75" description="Time derivative of state.i_m" causality="local" variability="continuous" initial="calculated" derivative="68"/>
-    <Float64 name="der(state.p_0)" valueReference="76" description="Time derivative of state.p_0" causality="local" variability="continuous" initial="calculated" derivative="69"/>
-    <Float64 name="der(state.p_0r)" valueReference="77" description="Time derivative of state.p_0r" causality="local" variability="continuous" initial="calculated" derivative="70"/>
-    <Float64 name="event_indicator[1]" valueReference="78" description="y_stop - y (spool at its +stop below 0)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[2]" valueReference="79" description="y_stop + y (spool at its -stop below 0)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[3]" valueReference="80" description="X - x_flapper (flapper on the right nozzle below 0)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[4]" valueReference="81" description="X + x_flapper (flapper on the left nozzle below 0)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[5]" valueReference="82" description="p_0 - p_vacuum (left nozzle chamber cavitating below 0; compressible only)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[6]" valueReference="83" description="p_0r - p_vacuum (right nozzle chamber cavitating below 0; compressible only)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="kinetic_ratio" valueReference="35" description="Kinetic (sliding) friction as a fraction of the static (breakaway) friction" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.3"/>
+    <Float64 name="v_stribeck" valueReference="36" description="Stribeck velocity: the friction falls from static to kinetic over this sliding speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0.005"/>
+    <Float64 name="spool_stop" valueReference="37" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" start="0.00025"/>
+    <Float64 name="bulk_modulus" valueReference="38" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact" unit="Pa" displayUnit="bar" start="1400000000"/>
+    <Float64 name="chamber_volume" valueReference="39" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact" unit="m3" displayUnit="cm3" start="3e-7"/>
+    <Float64 name="port_width_w" valueReference="40" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" start="0.021"/>
+    <Float64 name="lap" valueReference="41" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" min="-0.0002" max="0.0002" start="0"/>
+    <Float64 name="radial_clearance" valueReference="42" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="um" start="2e-6"/>
+    <Float64 name="Cd_main" valueReference="43" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact" max="1" start="0.61"/>
+    <Float64 name="lin_flapper_fn" valueReference="44" description="Linear theory, eq. (24): flapper natural frequency sqrt((kP - magnetic spring)/J)/(2 pi)" causality="calculatedParameter" variability="fixed" unit="Hz"/>
+    <Float64 name="lin_flapper_zeta" valueReference="45" description="Linear theory, eq. (24): flapper damping ratio" causality="calculatedParameter" variability="fixed"/>
+    <Float64 name="lin_spool_k" valueReference="46" description="Linear theory, eq. (41): hydraulic spool stiffness A ps / Y" causality="calculatedParameter" variability="fixed" unit="N/m"/>
+    <Float64 name="lin_spool_c" valueReference="47" description="Linear theory, eq. (41): spool damping b + A^2 sqrt(rho ps)/(pi alpha1 d1 X)" causality="calculatedParameter" variability="fixed" unit="N.s/m"/>
+    <Float64 name="lin_gain_y_per_i" valueReference="48" description="Linear theory, eqs. (24)(25)(41) = printed (43)/X: static spool displacement per differential current" causality="calculatedParameter" variability="fixed" unit="m/A" displayUnit="um/mA"/>
+    <Float64 name="x_flapper" valueReference="49" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous" unit="m" displayUnit="um"/>
+    <Float64 name="y_spool" valueReference="50" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous" unit="m" displayUnit="um"/>
+    <Float64 name="v_spool" valueReference="51" description="Spool velocity" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s"/>
+    <Float64 name="p_nozzle_left" valueReference="52" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous" unit="Pa" displayUnit="kgf/cm2"/>
+    <Float64 name="p_nozzle_right" valueReference="53" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous" unit="Pa" displayUnit="kgf/cm2"/>
+    <Float64 name="Q_A" valueReference="54" description="Flow out of port A into the load" causality="output" variability="continuous" unit="m3/s" displayUnit="L/min"/>
+    <Float64 name="Q_B" valueReference="55" description="Flow out of port B into the load" causality="output" variability="continuous" unit="m3/s" displayUnit="L/min"/>
+    <Float64 name="Q_pilot" valueReference="56" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous" unit="m3/s" displayUnit="L/min"/>
+    <Float64 name="Q_supply" valueReference="57" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous" unit="m3/s" displayUnit="L/min"/>
+    <Float64 name="F_magnetic" valueReference="58" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous" unit="N" displayUnit="kgf"/>
+    <Float64 name="F_pole_1" valueReference="59" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous" unit="N" displayUnit="kgf"/>
+    <Float64 name="F_pole_2" valueReference="60" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous" unit="N" displayUnit="kgf"/>
+    <Float64 name="i_magnetic" valueReference="61" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous" unit="A" displayUnit="mA"/>
+    <Float64 name="F_friction" valueReference="62" description="Coulomb friction force on the spool" causality="output" variability="continuous" unit="N" displayUnit="kgf"/>
+    <Float64 name="state.theta" valueReference="63" description="Armature/flapper rotation angle θ (x_flapper = l_f θ)" causality="local" variability="continuous" initial="calculated" unit="rad" nominal="0.001"/>
+    <Float64 name="state.omega" valueReference="64" description="Armature angular velocity dθ/dt" causality="local" variability="continuous" initial="calculated" unit="rad/s" nominal="1"/>
+    <Float64 name="state.y" valueReference="65" description="Spool displacement y" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.0001"/>
+    <Float64 name="state.v" valueReference="66" description="Spool velocity dy/dt" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
+    <Float64 name="state.i_m" valueReference="67" description="Magnetising current after the iron&apos;s hysteresis" causality="local" variability="continuous" initial="calculated" unit="A" nominal="0.01"/>
+    <Float64 name="state.p_0" valueReference="68" description="Left nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.p_0r" valueReference="69" description="Right nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated" unit="Pa" nominal="1000000"/>
+    <Float64 name="der(state.theta)" valueReference="70" description="Time derivative of state.theta" causality="local" variability="continuous" initial="calculated" derivative="63"/>
+    <Float64 name="der(state.omega)" valueReference="71" description="Time derivative of state.omega" causality="local" variability="continuous" initial="calculated" derivative="64"/>
+    <Float64 name="der(state.y)" valueReference="72" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated" derivative="65"/>
+    <Float64 name="der(state.v)" valueReference="73" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated" derivative="66"/>
+    <Float64 name="der(state.i_m)" valueReference="74" description="Time derivative of state.i_m" causality="local" variability="continuous" initial="calculated" derivative="67"/>
+    <Float64 name="der(state.p_0)" valueReference="75" description="Time derivative of state.p_0" causality="local" variability="continuous" initial="calculated" derivative="68"/>
+    <Float64 name="der(state.p_0r)" valueReference="76" description="Time derivative of state.p_0r" causality="local" variability="continuous" initial="calculated" derivative="69"/>
+    <Float64 name="event_indicator[1]" valueReference="77" description="y_stop - y (spool at its +stop below 0)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[2]" valueReference="78" description="y_stop + y (spool at its -stop below 0)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[3]" valueReference="79" description="X - x_flapper (flapper on the right nozzle below 0)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[4]" valueReference="80" description="X + x_flapper (flapper on the left nozzle below 0)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[5]" valueReference="81" description="p_0 - p_vacuum (left nozzle chamber cavitating below 0; compressible only)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[6]" valueReference="82" description="p_0r - p_vacuum (right nozzle chamber cavitating below 0; compressible only)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[7]" valueReference="83" description="stick/slip switch: sliding in direction s, s*v (comes to rest below 0); stuck, F_s - |F_drive| (breaks away below 0)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="time" valueReference="84" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="50" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="51" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="52" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="53" dependencies="1 2 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="54" dependencies="1 2 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="55" dependencies="1 2 3 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="56" dependencies="1 2 4 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="57" dependencies="1 2 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="58" dependencies="1 2 3 4 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="59" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="60" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="61" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="62" dependencies="64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="63" dependencies="1 2 64 65 66 67 68 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="71" dependencies="65" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="72" dependencies="64 65 68" dependenciesKind="dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="73" dependencies="67" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="74" dependencies="1 2 64 66 67 69 70" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="75" dependencies="0 68" dependenciesKind="dependent dependent"/>
-    <ContinuousStateDerivative valueReference="76" dependencies="1 2 64 66 67 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="77" dependencies="1 2 64 66 67 70" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="49" dependencies="63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="50" dependencies="63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="51" dependencies="63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="52" dependencies="1 2 63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="53" dependencies="1 2 63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="54" dependencies="1 2 3 63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="55" dependencies="1 2 4 63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="56" dependencies="1 2 63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="57" dependencies="1 2 3 4 63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="58" dependencies="63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="59" dependencies="63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="60" dependencies="63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="61" dependencies="63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="62" dependencies="1 2 63 64 65 66 67 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="70" dependencies="64" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="71" dependencies="63 64 67" dependenciesKind="dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="72" dependencies="66" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="73" dependencies="1 2 63 65 66 68 69" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="74" dependencies="0 67" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="75" dependencies="1 2 63 65 66 68" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="76" dependencies="1 2 63 65 66 69" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="44"/>
     <InitialUnknown valueReference="45"/>
     <InitialUnknown valueReference="46"/>
     <InitialUnknown valueReference="47"/>
@@ -242,7 +243,7 @@
     <InitialUnknown valueReference="74"/>
     <InitialUnknown valueReference="75"/>
     <InitialUnknown valueReference="76"/>
-    <InitialUnknown valueReference="77"/>
+    <EventIndicator valueReference="77"/>
     <EventIndicator valueReference="78"/>
     <EventIndicator valueReference="79"/>
     <EventIndicator valueReference="80"/>

@@ -49,7 +49,11 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
             newDiscreteStatesNeeded: FMI2_FALSE,
             terminateSimulation: FMI2_FALSE,
             nominalsOfContinuousStatesChanged: FMI2_FALSE,
-            valuesOfContinuousStatesChanged: FMI2_FALSE,
+            valuesOfContinuousStatesChanged: if e.values_changed {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            },
             nextEventTimeDefined: if e.next_event_time.is_some() {
                 FMI2_TRUE
             } else {

@@ -490,15 +490,20 @@ fn event_indicators_change_sign_where_the_laws_switch() {
             );
             assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), nx), FMI2_OK);
             // push the first position-like state far positive: a stop or contact is reached
-            let (k, far) = match model {
-                "ServoValve" => (2, 1.0),       // spool y = 1 m: beyond its stop
-                "HydrostaticGuide" => (0, 1.0), // table h = 1 m: beyond its lift stop
-                _ => (0, 10.0),                 // table x = 10 m: beyond the stroke
+            // (the valve: the stop's spring force also breaks the stuck spool away)
+            let (k, far, switches) = match model {
+                "ServoValve" => (2, 1.0, 2),       // spool y = 1 m: beyond its stop
+                "HydrostaticGuide" => (0, 1.0, 1), // table h = 1 m: beyond its lift stop
+                _ => (0, 10.0, 1),                 // table x = 10 m: beyond the stroke
             };
             x[k] = far;
             assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), nx), FMI2_OK);
             assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), nz), FMI2_OK);
-            assert_eq!(z.iter().filter(|v| **v < 0.0).count(), 1, "{model}: {z:?}");
+            assert_eq!(
+                z.iter().filter(|v| **v < 0.0).count(),
+                switches,
+                "{model}: {z:?}"
+            );
             // wrong ni is refused, naming the count
             assert_eq!(
                 fmi2GetEventIndicators(c, z.as_mut_ptr(), nz + 1),

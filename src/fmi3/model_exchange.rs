@@ -40,6 +40,9 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
             for p in &flags[..4] {
                 **p = FMI3_FALSE;
             }
+            if e.values_changed {
+                *valuesOfContinuousStatesChanged = FMI3_TRUE;
+            }
             *nextEventTimeDefined = if e.next_event_time.is_some() {
                 FMI3_TRUE
             } else {

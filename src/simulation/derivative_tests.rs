@@ -92,7 +92,7 @@ fn check_against_central_differences<M: Model>(sim: &Simulation<M>, label: &str)
             .directional_derivative("test", &unknowns, &[c.vr], &[1.0])
             .expect("derivative");
         // central differences at h and h/2, Richardson-extrapolated (error
-        // O(h⁴): the friction's tanh(v/v_stick) is steep near rest)
+        // O(h⁴): the Stribeck fall and the contact laws curve strongly)
         let h = 1e-6 * c.scale;
         let central = |h: f64| -> Vec<f64> {
             let (fp, fm) = (eval(Some((c, h))), eval(Some((c, -h))));

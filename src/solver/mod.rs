@@ -62,6 +62,14 @@ pub trait OdeSystem<const N: usize> {
     /// Returning non-finite values (NaN or ±∞) is allowed: the integrator
     /// treats the trial step as failed and retries with a smaller step.
     fn rhs(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N>;
+
+    /// A switching function of a piecewise law (stick/slip): while it is
+    /// ≥ 0 the law in `rhs` holds; [`Rodas4::advance_to_switch`] stops the
+    /// integration just past the instant it turns negative, so the caller
+    /// can switch the law there. `None`: no switch (the default).
+    fn switching(&self, _t: f64, _x: &SVector<f64, N>) -> Option<f64> {
+        None
+    }
 }
 
 /// Tolerances and step-size limits for [`Rodas4::integrate`].

@@ -526,11 +526,100 @@ impl Rodas4 {
         t1: f64,
         x: &mut SVector<f64, N>,
     ) -> Result<(), SolverError> {
+        self.integrate_to_switch(sys, opts, t0, t1, x, false)
+            .map(|_| ())
+    }
+
+    /// [`advance`](Self::advance) that stops where the system's
+    /// [`switching`](OdeSystem::switching) function turns negative: returns
+    /// `Some(t_switch)` with `x` the state just past the switch, or `None`
+    /// at `t1`. The instant is located on the accepted step by Illinois
+    /// regula falsi over trial steps of the same Rosenbrock method from the
+    /// step's start (each a state the method reaches, not an
+    /// interpolation), to 1e-9 of the step.
+    pub fn advance_to_switch<const N: usize, S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        opts: &SolverOptions<N>,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64; N],
+    ) -> Result<Option<f64>, String> {
+        let mut v = SVector::<f64, N>::from_column_slice(x);
+        let r = self
+            .integrate_to_switch(sys, opts, t0, t1, &mut v, true)
+            .map_err(|e| e.to_string())?;
+        x.copy_from_slice(v.as_slice());
+        Ok(r)
+    }
+
+    /// The switching instant inside the accepted step `(t, x) → (t + h, x_end)`
+    /// where `g` went from ≥ 0 to `g_end` < 0: the earliest trial length
+    /// found with g < 0 and its state.
+    #[allow(clippy::too_many_arguments)]
+    fn locate_switch<const N: usize, S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        lin: &Linearisation<N>,
+        t: f64,
+        x: &SVector<f64, N>,
+        g0: f64,
+        h: f64,
+        x_end: SVector<f64, N>,
+        g_end: f64,
+    ) -> (f64, SVector<f64, N>) {
+        let (mut lo, mut g_lo) = (0.0, g0.max(0.0));
+        let (mut hi, mut g_hi, mut x_hi) = (h, g_end, x_end);
+        let mut side = 0i8;
+        let tol = 1e-9 * h;
+        for _ in 0..60 {
+            if hi - lo <= tol {
+                break;
+            }
+            // Illinois: a regula-falsi point, the stale end's value halved
+            let mut theta = if g_lo - g_hi > 0.0 {
+                hi - g_hi * (hi - lo) / (g_hi - g_lo)
+            } else {
+                0.5 * (lo + hi)
+            };
+            if !(theta > lo && theta < hi) {
+                theta = 0.5 * (lo + hi);
+            }
+            let Trial::Done { x_new, .. } = self.trial(sys, lin, t, theta, x) else {
+                break;
+            };
+            let g = sys.switching(t + theta, &x_new).unwrap_or(1.0);
+            if g < 0.0 {
+                (hi, g_hi, x_hi) = (theta, g, x_new);
+                if side == -1 {
+                    g_lo *= 0.5;
+                }
+                side = -1;
+            } else {
+                (lo, g_lo) = (theta, g);
+                if side == 1 {
+                    g_hi *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        (hi, x_hi)
+    }
+
+    fn integrate_to_switch<const N: usize, S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        opts: &SolverOptions<N>,
+        t0: f64,
+        t1: f64,
+        x: &mut SVector<f64, N>,
+        stop_at_switch: bool,
+    ) -> Result<Option<f64>, SolverError> {
         if !(t0.is_finite() && t1.is_finite() && all_finite(x)) {
             return Err(SolverError::NonFinite { t: t0 });
         }
         if t1 <= t0 {
-            return Ok(());
+            return Ok(None);
         }
         let tol = Tol::new(opts);
         let mut t = t0;
@@ -571,7 +660,7 @@ impl Rodas4 {
                 if last {
                     // The rest of the interval is below the resolution of t.
                     self.h_next = h;
-                    return Ok(());
+                    return Ok(None);
                 }
                 self.h_next = 0.0;
                 return Err(SolverError::StepTooSmall { t, h: h_step });
@@ -589,6 +678,27 @@ impl Rodas4 {
                 Trial::Done { x_new, err } => {
                     let en = tol.error_norm(&err, x, &x_new);
                     if en <= 1.0 {
+                        if stop_at_switch {
+                            let g0 = sys.switching(t, x);
+                            let g1 = sys.switching(t + h_step, &x_new);
+                            if let (Some(g0), Some(g1)) = (g0, g1) {
+                                if g1 < 0.0 {
+                                    let (theta, x_s) =
+                                        self.locate_switch(sys, &lin, t, x, g0, h_step, x_new, g1);
+                                    *x = x_s;
+                                    self.stats.accepted += 1;
+                                    self.stats.last_h = theta;
+                                    // the step after the switch starts as this one did
+                                    self.h_next = h_step;
+                                    let ts = if last && theta >= h_step {
+                                        t1
+                                    } else {
+                                        t + theta
+                                    };
+                                    return Ok(Some(ts));
+                                }
+                            }
+                        }
                         // Accept.
                         let mut fac = if en > 0.0 {
                             (SAFETY / en.sqrt().sqrt()).clamp(FAC_MIN, FAC_MAX)
@@ -611,7 +721,7 @@ impl Rodas4 {
                         after_reject = false;
                         if last {
                             self.h_next = h;
-                            return Ok(());
+                            return Ok(None);
                         }
                         let f0 = self.eval(sys, t, x);
                         if !all_finite(&f0) {

@@ -341,9 +341,9 @@ int main(int argc, char **argv)
     freeInstance(c);
 
     /* Model Exchange: explicit Euler over 1 ms from the steady state at
-     * i_diff = 10 mA (the valve has 7 continuous states, 6 event indicators) */
+     * i_diff = 10 mA (the valve has 7 continuous states, 7 event indicators) */
     {
-        enum { NX = 7, NZ = 6 };
+        enum { NX = 7, NZ = 7 };
         fmi2Real x[NX], dx[NX], nominal[NX], z[NZ], tm = 0.0;
         int engaged = 0;
         fmi2EventInfo info;

@@ -60,10 +60,15 @@ def test_valve_drives_axis_to_target_with_the_following_error_of_the_loop_gain(t
     assert np.mean(cruise) == pytest.approx(start["feed_rate"] / start["K_v"], rel=0.10)
 
 
-def test_valve_dead_band_stalls_the_axis_short_of_target_without_dither(tmp_path):
+def test_valve_dead_band_stalls_the_axis_off_target_without_dither(tmp_path):
     """Without dither the valve's +-2 mA dead band (spool stiction) leaves a final
-    error the P loop cannot remove: up to i_dead*K_q/K_v, i.e. about 0.8 mm here."""
+    error the P loop cannot remove: up to i_dead*K_q/K_v, i.e. about 0.8 mm here.
+    The stuck spool lags its command by the friction band in the direction it
+    moves, so on this monotone approach it closes only once the current has
+    reversed by the band: the table stops past the target (-0.83 mm), and stays
+    there (a stuck spool does not creep)."""
     start, xs, _ = _move(0.0, tmp_path)
     residual = start["x_target"] - xs[-1]
     bound = 2.2e-3 * start["K_q"] / start["K_v"]
-    assert 0.2 * bound < residual < bound, (residual, bound)
+    assert 0.2 * bound < -residual < bound, (residual, bound)
+    assert np.ptp(xs[-2000:]) < 1e-6, "stalled: the table does not move in the last 2 s"

@@ -21,6 +21,7 @@ use crate::units::P_VACUUM;
 use crate::variables::Store;
 use nalgebra::SVector;
 use params::ValveParams;
+pub use pilot::Friction;
 use serde::{Deserialize, Serialize};
 pub use variables::{V, VARIABLES};
 
@@ -153,11 +154,13 @@ impl<T: Real> Inputs<T> {
     }
 }
 
-/// The right-hand side for one communication step.
+/// The right-hand side for one communication step (or the part of it in
+/// one friction state).
 pub struct ValveOde<'a> {
     pub p: &'a ValveParams,
     pub u: Inputs,
     pub t0: f64,
+    pub friction: Friction,
 }
 
 /// Nozzle back pressures for state `x`: (p0, p0′, cavitating).
@@ -174,9 +177,17 @@ pub fn back_pressures<T: Real>(p: &ValveParams, u: &Inputs<T>, x: &[T; N]) -> (T
     (p0, p1, c0 || c1)
 }
 
-/// The right-hand side at `t` (dither phase from `t0`), in any scalar.
+/// The right-hand side at `t` (dither phase from `t0`) in friction state
+/// `friction`, in any scalar.
 #[inline]
-pub fn rhs<T: Real>(p: &ValveParams, u: &Inputs<T>, t0: f64, t: f64, x: &[T; N]) -> [T; N] {
+pub fn rhs<T: Real>(
+    p: &ValveParams,
+    u: &Inputs<T>,
+    friction: Friction,
+    t0: f64,
+    t: f64,
+    x: &[T; N],
+) -> [T; N] {
     let (theta, omega, y, v, i_m) = (x[0], x[1], x[2], x[3], x[4]);
     let i_applied = u.current(t, t0);
     let zero = T::cst(0.0);
@@ -185,7 +196,7 @@ pub fn rhs<T: Real>(p: &ValveParams, u: &Inputs<T>, t0: f64, t: f64, x: &[T; N])
     dx[1] = torque_motor::flapper_acceleration(p, theta, omega, i_m);
     let (p0, p0r, _) = back_pressures(p, u, x);
     dx[2] = v;
-    dx[3] = pilot::spool_acceleration(p, p0, p0r, u.ps, u.pt, y, v);
+    dx[3] = pilot::spool_acceleration(p, friction, p0, p0r, u.ps, u.pt, y, v);
     dx[4] = torque_motor::hysteresis_rate(p, i_applied, i_m);
     if p.compressible {
         let (left, right) = pilot::side_areas(p, theta * p.lf, y);
@@ -201,7 +212,13 @@ pub fn rhs<T: Real>(p: &ValveParams, u: &Inputs<T>, t0: f64, t: f64, x: &[T; N])
 }
 
 /// Every output that depends on the state and the inputs, in any scalar.
-pub fn outputs<T: Real>(p: &ValveParams, u: &Inputs<T>, x: &[T; N], set: &mut dyn FnMut(V, T)) {
+pub fn outputs<T: Real>(
+    p: &ValveParams,
+    u: &Inputs<T>,
+    friction: Friction,
+    x: &[T; N],
+    set: &mut dyn FnMut(V, T),
+) {
     let (p0, p0r, _) = back_pressures(p, u, x);
     let (left, right) = pilot::side_areas(p, x[0] * p.lf, x[2]);
     let (q0, _) = pilot::side_flows(p, &left, u.ps, u.pt, p0);
@@ -221,13 +238,91 @@ pub fn outputs<T: Real>(p: &ValveParams, u: &Inputs<T>, x: &[T; N], set: &mut dy
     set(V::F_pole_1, forces.f1);
     set(V::F_pole_2, forces.f2);
     set(V::i_magnetic, x[4]);
-    set(V::F_friction, pilot::friction_force(p, u.ps, u.pt, x[3]));
+    let drive = pilot::drive_force(p, p0, p0r, x[2], x[3]);
+    set(
+        V::F_friction,
+        pilot::friction_force(p, friction, u.ps, u.pt, drive, x[3]),
+    );
+}
+
+/// The stick/slip switching function: sliding in direction s, s·v (the
+/// spool comes to rest where it turns negative); stuck, F_s − |F_drive|
+/// (it breaks away there). `None` without friction.
+pub fn friction_switch(
+    p: &ValveParams,
+    u: &Inputs,
+    friction: Friction,
+    x: &[f64; N],
+) -> Option<f64> {
+    if p.lock_friction <= 0.0 {
+        return None;
+    }
+    Some(match friction {
+        Friction::Sliding(s) => s * x[3],
+        Friction::Stuck => {
+            let (p0, p0r, _) = back_pressures(p, u, x);
+            pilot::breakaway_force(p, u.ps, u.pt) - pilot::drive_force(p, p0, p0r, x[2], x[3]).abs()
+        }
+    })
+}
+
+/// The friction state at rest (v = 0) for the forces at `x`: stuck while
+/// the drive force is within the breakaway force, else sliding its way.
+pub fn friction_at_rest(p: &ValveParams, u: &Inputs, x: &[f64; N]) -> Friction {
+    let (p0, p0r, _) = back_pressures(p, u, x);
+    let drive = pilot::drive_force(p, p0, p0r, x[2], 0.0);
+    if p.lock_friction > 0.0 && drive.abs() <= pilot::breakaway_force(p, u.ps, u.pt) {
+        Friction::Stuck
+    } else {
+        Friction::Sliding(if drive < 0.0 { -1.0 } else { 1.0 })
+    }
 }
 
 impl OdeSystem<N> for ValveOde<'_> {
     #[inline]
     fn rhs(&self, t: f64, x: &State) -> State {
-        State::from(rhs(self.p, &self.u, self.t0, t, &(*x).into()))
+        State::from(rhs(
+            self.p,
+            &self.u,
+            self.friction,
+            self.t0,
+            t,
+            &(*x).into(),
+        ))
+    }
+
+    fn switching(&self, _t: f64, x: &State) -> Option<f64> {
+        friction_switch(self.p, &self.u, self.friction, &(*x).into())
+    }
+}
+
+/// A communication step with more stick/slip switches than this is an error
+/// (chatter the law cannot resolve).
+const MAX_SWITCHES_PER_STEP: usize = 10_000;
+
+/// The friction state after a switch at `x`: coming to rest, the velocity
+/// is set to exactly 0 and the forces decide between sticking and sliding
+/// on (the other way); breaking away, sliding in the drive force's direction.
+fn next_friction(p: &ValveParams, u: &Inputs, friction: Friction, x: &mut [f64; N]) -> Friction {
+    match friction {
+        Friction::Sliding(_) => {
+            x[3] = 0.0;
+            friction_at_rest(p, u, x)
+        }
+        Friction::Stuck => match friction_at_rest(p, u, x) {
+            Friction::Stuck => friction,
+            sliding => sliding,
+        },
+    }
+}
+
+impl ServoValve {
+    /// Apply a pending stick/slip switch (Model Exchange's event update);
+    /// true when the state changed (the velocity set to 0).
+    fn switch_friction(&mut self, u: &Inputs) -> bool {
+        let v = self.x[3];
+        self.friction = next_friction(&self.params, u, self.friction, &mut self.x);
+        self.x[3] != v
     }
 }
 
@@ -247,6 +342,8 @@ pub struct ServoValve {
     x: [f64; N],
     solver: Rodas4,
     t0: f64,
+    /// Stick/slip state of the spool (a discrete state of the model).
+    friction: Friction,
     flags: EventFlags,
     /// Linear theory at the initial supply (calculated parameters, fixed).
     theory: [f64; 5],
@@ -291,9 +388,11 @@ impl Model for ServoValve {
         let params = ValveParams::from_store(store);
         params.validate()?;
         let u = Inputs::from_store(store);
+        let x = Self::steady_state(&params, &u);
         Ok(ServoValve {
+            friction: friction_at_rest(&params, &u, &x),
             params,
-            x: Self::steady_state(&params, &u),
+            x,
             solver: Rodas4::new(),
             t0: start_time,
             flags: EventFlags::default(),
@@ -319,7 +418,15 @@ impl Model for ServoValve {
         input: &dyn Fn(u32) -> T,
     ) -> Vec<T> {
         let u = Inputs::read(store, input);
-        rhs(&self.params, &u, self.t0, t, &autodiff::array(x)).to_vec()
+        rhs(
+            &self.params,
+            &u,
+            self.friction,
+            self.t0,
+            t,
+            &autodiff::array(x),
+        )
+        .to_vec()
     }
 
     fn outputs_in<T: Real>(
@@ -331,9 +438,13 @@ impl Model for ServoValve {
         out: &mut dyn FnMut(u32, T),
     ) {
         let u = Inputs::read(store, input);
-        outputs(&self.params, &u, &autodiff::array(x), &mut |v, value| {
-            out(v as u32, value)
-        });
+        outputs(
+            &self.params,
+            &u,
+            self.friction,
+            &autodiff::array(x),
+            &mut |v, value| out(v as u32, value),
+        );
     }
 
     fn integrator_step_completed(&mut self, store: &Store, t: f64, events: &mut Vec<Event>) {
@@ -347,6 +458,7 @@ impl Model for ServoValve {
         "X + x_flapper (flapper on the left nozzle below 0)",
         "p_0 - p_vacuum (left nozzle chamber cavitating below 0; compressible only)",
         "p_0r - p_vacuum (right nozzle chamber cavitating below 0; compressible only)",
+        "stick/slip switch: sliding in direction s, s*v (comes to rest below 0); stuck, F_s - |F_drive| (breaks away below 0)",
     ];
 
     fn event_indicators(&self, _store: &Store, _t: f64) -> Vec<f64> {
@@ -360,7 +472,16 @@ impl Model for ServoValve {
             p.x0 + xf,
             x[5] - P_VACUUM,
             x[6] - P_VACUUM,
+            friction_switch(p, &Inputs::from_store(_store), self.friction, x).unwrap_or(1.0),
         ]
+    }
+
+    fn update_discrete_states(&mut self, store: &Store, _t: f64) -> bool {
+        let u = Inputs::from_store(store);
+        match friction_switch(&self.params, &u, self.friction, &self.x) {
+            Some(g) if g < 0.0 => self.switch_friction(&u),
+            _ => false,
+        }
     }
 
     fn do_step(
@@ -372,19 +493,42 @@ impl Model for ServoValve {
     ) -> Result<(), String> {
         let u = Inputs::from_store(store);
         let opts = self.options();
-        let ode = ValveOde {
-            p: &self.params,
-            u,
-            t0: self.t0,
-        };
-        self.solver.advance(&ode, &opts, t, t + h, &mut self.x)?;
-        self.report_events(&u, t + h, events);
-        Ok(())
+        // integrated on a copy (a failure leaves the state at t), stopping at
+        // every stick/slip switch to change the friction law there
+        let (mut x, mut friction) = (self.x, self.friction);
+        let mut t0 = t;
+        for _ in 0..MAX_SWITCHES_PER_STEP {
+            let ode = ValveOde {
+                p: &self.params,
+                u,
+                t0: self.t0,
+                friction,
+            };
+            match self
+                .solver
+                .advance_to_switch(&ode, &opts, t0, t + h, &mut x)?
+            {
+                None => {
+                    self.x = x;
+                    self.friction = friction;
+                    self.report_events(&u, t + h, events);
+                    return Ok(());
+                }
+                Some(ts) => {
+                    friction = next_friction(&self.params, &u, friction, &mut x);
+                    t0 = ts;
+                }
+            }
+        }
+        Err(format!(
+            "more than {MAX_SWITCHES_PER_STEP} stick/slip switches between t = {t} s and {} s",
+            t + h
+        ))
     }
 
     fn write_outputs(&self, store: &mut Store, _t: f64) {
         let u = Inputs::from_store(store);
-        outputs(&self.params, &u, &self.x, &mut |v, value| {
+        outputs(&self.params, &u, self.friction, &self.x, &mut |v, value| {
             store.set_real(v as u32, value)
         });
         let mut set = |v: V, value: f64| store.set_real(v as u32, value);
@@ -442,7 +586,7 @@ impl ServoValve {
             self.flags.flapper_at_nozzle = at_nozzle;
         }
         // dead band: the spool sticks (breakaway friction holds it) or slides
-        let stuck = x[3].abs() < 20.0 * p.v_stick && p.lock_friction > 0.0;
+        let stuck = self.friction == Friction::Stuck && p.lock_friction > 0.0;
         if stuck != self.flags.spool_stuck {
             events.push(Event::info(
                 "logEvents",

@@ -66,16 +66,44 @@ pub fn back_pressure<T: Real>(
     )
 }
 
-/// Hydraulic-lock friction on the spool with a Stribeck fall from breakaway
-/// to kinetic level, regularised at rest:
-/// F = F_s·(k + (1 − k)·exp(−(v/v_stribeck)²))·tanh(v/v_stick),
-/// F_s = lock_friction·A·(p_S − p_T), k = kinetic_ratio.
+/// The spool's friction state (a stick/slip switch after Karnopp): held by
+/// the static (hydraulic-lock) friction, or sliding in a direction (±1).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Friction {
+    Stuck,
+    Sliding(f64),
+}
+
+/// Breakaway (static) friction F_s = lock_friction·A·(p_S − p_T).
 #[inline]
-pub fn friction_force<T: Real>(p: &ValveParams, ps: T, pt: T, v: T) -> T {
-    let fs = (ps - pt).max_c(0.0) * (p.lock_friction * p.a_face);
+pub fn breakaway_force<T: Real>(p: &ValveParams, ps: T, pt: T) -> T {
+    (ps - pt).max_c(0.0) * (p.lock_friction * p.a_face)
+}
+
+/// Sliding friction in direction `s` with a Stribeck fall from breakaway to
+/// the kinetic level: F = s·F_s·(k + (1 − k)·exp(−(v/v_stribeck)²)),
+/// k = kinetic_ratio (F_s at rest: continuous with the static friction).
+#[inline]
+pub fn sliding_friction<T: Real>(p: &ValveParams, ps: T, pt: T, v: T, s: f64) -> T {
     let z = v / p.v_stribeck;
     let level = (-z * z).exp() * (1.0 - p.kinetic_ratio) + p.kinetic_ratio;
-    fs * level * (v / p.v_stick).tanh()
+    breakaway_force(p, ps, pt) * level * s
+}
+
+/// Every force on the spool but friction, eq. (30): A (p0 − p0′) − b ẏ + stop.
+#[inline]
+pub fn drive_force<T: Real>(p: &ValveParams, p0: T, p0r: T, y: T, v: T) -> T {
+    (p0 - p0r) * p.a_face - v * p.b + stop_force(p, y, v)
+}
+
+/// The friction force: sliding, the Stribeck law; stuck, whatever holds
+/// the spool (the drive force, which is within ±F_s while stuck).
+#[inline]
+pub fn friction_force<T: Real>(p: &ValveParams, mode: Friction, ps: T, pt: T, drive: T, v: T) -> T {
+    match mode {
+        Friction::Stuck => drive,
+        Friction::Sliding(s) => sliding_friction(p, ps, pt, v, s),
+    }
 }
 
 /// End-stop contact force on the spool (stiff spring plus critical damping when engaged).
@@ -84,8 +112,24 @@ pub fn stop_force<T: Real>(p: &ValveParams, y: T, v: T) -> T {
     crate::hydraulics::end_stop_force(y, v, p.y_stop, STOP_STIFFNESS, p.m)
 }
 
-/// Spool acceleration, eq. (30): m ÿ = A (p0 − p0′) − b ẏ − friction − stop.
+/// Spool acceleration, eq. (30): m ÿ = A (p0 − p0′) − b ẏ − friction + stop;
+/// 0 while stuck.
+#[allow(clippy::too_many_arguments)]
 #[inline]
-pub fn spool_acceleration<T: Real>(p: &ValveParams, p0: T, p0r: T, ps: T, pt: T, y: T, v: T) -> T {
-    ((p0 - p0r) * p.a_face - v * p.b - friction_force(p, ps, pt, v) + stop_force(p, y, v)) / p.m
+pub fn spool_acceleration<T: Real>(
+    p: &ValveParams,
+    mode: Friction,
+    p0: T,
+    p0r: T,
+    ps: T,
+    pt: T,
+    y: T,
+    v: T,
+) -> T {
+    match mode {
+        Friction::Stuck => T::cst(0.0),
+        Friction::Sliding(s) => {
+            (drive_force(p, p0, p0r, y, v) - sliding_friction(p, ps, pt, v, s)) / p.m
+        }
+    }
 }

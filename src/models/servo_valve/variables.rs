@@ -93,8 +93,6 @@ variable_table! {
         description: "Spool viscous coefficient b (oil shear in the 5 um radial clearance), eq. (30)", entity: "/valve/spool/b" },
     lock_friction { name: "lock_friction", causality: Parameter, variability: Fixed, start: Start::Real(0.028), unit: "", min: Some(0.0), max: Some(1.0),
         description: "Coulomb (hydraulic-lock) friction of the spool as a fraction of A*(p_S - p_T): causes the +-2 mA dead band", entity: "/valve/spool/lock_friction" },
-    v_stick { name: "v_stick", causality: Parameter, variability: Fixed, start: Start::Real(5e-7), unit: "m/s", positive: true,
-        description: "Regularisation velocity of the Coulomb friction (creep speed scale when stuck)", entity: "/valve/spool/v_stick" },
     kinetic_ratio { name: "kinetic_ratio", causality: Parameter, variability: Fixed, start: Start::Real(0.3), unit: "", min: Some(0.0), max: Some(1.0),
         description: "Kinetic (sliding) friction as a fraction of the static (breakaway) friction", entity: "/valve/spool/kinetic_ratio" },
     v_stribeck { name: "v_stribeck", causality: Parameter, variability: Fixed, start: Start::Real(5e-3), unit: "m/s", positive: true,
