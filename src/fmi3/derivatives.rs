@@ -20,6 +20,69 @@ fn check_len(f: &str, what: &str, n: size_t, expected: size_t, of: &str) -> Resu
     }
 }
 
+/// Which product of the Jacobian a call asks for.
+#[derive(Clone, Copy, PartialEq)]
+enum Product {
+    /// `J·seed`: a seed per known, a sensitivity per unknown.
+    Directional,
+    /// `seedᵀ·J`: a seed per unknown, a sensitivity per known.
+    Adjoint,
+}
+
+/// The shared body of the two functions.
+///
+/// # Safety
+/// As the exported functions.
+#[allow(clippy::too_many_arguments)]
+unsafe fn derivative(
+    f: &'static str,
+    product: Product,
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: size_t,
+    knowns: *const fmi3ValueReference,
+    nKnowns: size_t,
+    seed: *const fmi3Float64,
+    nSeed: size_t,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: size_t,
+) -> fmi3Status {
+    let (seeds, sensitivities) = match product {
+        Product::Directional => ((nKnowns, "knowns"), (nUnknowns, "unknowns")),
+        Product::Adjoint => ((nUnknowns, "unknowns"), (nKnowns, "knowns")),
+    };
+    call(
+        instance,
+        f,
+        || format!("nUnknowns = {nUnknowns}, nKnowns = {nKnowns}"),
+        |inst| {
+            check_len(f, "nSeed", nSeed, seeds.0, seeds.1)?;
+            check_len(
+                f,
+                "nSensitivity",
+                nSensitivity,
+                sensitivities.0,
+                sensitivities.1,
+            )?;
+            // SAFETY: the arrays and their lengths by the caller's contract
+            let (u, k, s, out) = unsafe {
+                (
+                    slice(unknowns, nUnknowns, "unknowns")?,
+                    slice(knowns, nKnowns, "knowns")?,
+                    slice(seed, nSeed, "seed")?,
+                    slice_mut(sensitivity, nSensitivity, "sensitivity")?,
+                )
+            };
+            let d = match product {
+                Product::Directional => inst.slave.directional_derivative(f, u, k, s)?,
+                Product::Adjoint => inst.slave.adjoint_derivative(f, u, k, s)?,
+            };
+            out.copy_from_slice(&d);
+            Ok(FMI2_OK)
+        },
+    )
+}
+
 /// # Safety
 /// `unknowns` points to `nUnknowns` value references, `knowns` to
 /// `nKnowns`, `seed` to `nSeed` values and `sensitivity` to `nSensitivity`
@@ -36,34 +99,26 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     sensitivity: *mut fmi3Float64,
     nSensitivity: size_t,
 ) -> fmi3Status {
-    let f = "fmi3GetDirectionalDerivative";
-    call(
-        instance,
-        f,
-        || format!("nUnknowns = {nUnknowns}, nKnowns = {nKnowns}"),
-        |inst| {
-            check_len(f, "nSeed", nSeed, nKnowns, "knowns")?;
-            check_len(f, "nSensitivity", nSensitivity, nUnknowns, "unknowns")?;
-            // SAFETY: the arrays and their lengths by the caller's contract
-            let (u, k, s, out) = unsafe {
-                (
-                    slice(unknowns, nUnknowns, "unknowns")?,
-                    slice(knowns, nKnowns, "knowns")?,
-                    slice(seed, nSeed, "seed")?,
-                    slice_mut(sensitivity, nSensitivity, "sensitivity")?,
-                )
-            };
-            let d = inst.slave.directional_derivative(f, u, k, s)?;
-            out.copy_from_slice(&d);
-            Ok(FMI2_OK)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        derivative(
+            "fmi3GetDirectionalDerivative",
+            Product::Directional,
+            instance,
+            unknowns,
+            nUnknowns,
+            knowns,
+            nKnowns,
+            seed,
+            nSeed,
+            sensitivity,
+            nSensitivity,
+        )
+    }
 }
 
 /// # Safety
-/// `unknowns` points to `nUnknowns` value references, `knowns` to
-/// `nKnowns`, `seed` to `nSeed` values and `sensitivity` to `nSensitivity`
-/// writable values (NULL allowed with a count of 0).
+/// As [`fmi3GetDirectionalDerivative`].
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     instance: fmi3Instance,
@@ -76,26 +131,20 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     sensitivity: *mut fmi3Float64,
     nSensitivity: size_t,
 ) -> fmi3Status {
-    let f = "fmi3GetAdjointDerivative";
-    call(
-        instance,
-        f,
-        || format!("nUnknowns = {nUnknowns}, nKnowns = {nKnowns}"),
-        |inst| {
-            check_len(f, "nSeed", nSeed, nUnknowns, "unknowns")?;
-            check_len(f, "nSensitivity", nSensitivity, nKnowns, "knowns")?;
-            // SAFETY: the arrays and their lengths by the caller's contract
-            let (u, k, s, out) = unsafe {
-                (
-                    slice(unknowns, nUnknowns, "unknowns")?,
-                    slice(knowns, nKnowns, "knowns")?,
-                    slice(seed, nSeed, "seed")?,
-                    slice_mut(sensitivity, nSensitivity, "sensitivity")?,
-                )
-            };
-            let d = inst.slave.adjoint_derivative(f, u, k, s)?;
-            out.copy_from_slice(&d);
-            Ok(FMI2_OK)
-        },
-    )
+    // SAFETY: the caller's contract, passed on
+    unsafe {
+        derivative(
+            "fmi3GetAdjointDerivative",
+            Product::Adjoint,
+            instance,
+            unknowns,
+            nUnknowns,
+            knowns,
+            nKnowns,
+            seed,
+            nSeed,
+            sensitivity,
+            nSensitivity,
+        )
+    }
 }

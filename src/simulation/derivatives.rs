@@ -69,6 +69,25 @@ impl<M: Model> Simulation<M> {
         }
     }
 
+    /// One finite seed value per variable of `of`.
+    fn check_seed(fname: &str, seed: &[f64], of: &[u32], what: &str) -> CallResult<()> {
+        if seed.len() != of.len() {
+            return Err(CallError::new(format!(
+                "{fname}: {} seed values for {} {what}",
+                seed.len(),
+                of.len()
+            )));
+        }
+        match seed.iter().position(|s| !s.is_finite()) {
+            Some(k) => Err(CallError::new(format!(
+                "{fname}: seed value {} for {} is not finite",
+                seed[k],
+                Self::var_name(of[k])
+            ))),
+            None => Ok(()),
+        }
+    }
+
     /// `J·seed`, J = ∂(unknowns)/∂(knowns) at the current state, inputs and
     /// time (in Initialization Mode: at the initial state for the current
     /// parameters and inputs).
@@ -88,20 +107,7 @@ impl<M: Model> Simulation<M> {
             .iter()
             .map(|vr| Self::known(fname, *vr))
             .collect::<CallResult<Vec<_>>>()?;
-        if seed.len() != known.len() {
-            return Err(CallError::new(format!(
-                "{fname}: {} seed values for {} knowns",
-                seed.len(),
-                known.len()
-            )));
-        }
-        if let Some(k) = seed.iter().position(|s| !s.is_finite()) {
-            return Err(CallError::new(format!(
-                "{fname}: seed value {} for {} is not finite",
-                seed[k],
-                Self::var_name(knowns[k])
-            )));
-        }
+        Self::check_seed(fname, seed, knowns, "knowns")?;
         let initial;
         let (model, t) = match (&self.model, self.phase) {
             (Some(m), _) => (m, self.time),
@@ -184,20 +190,7 @@ impl<M: Model> Simulation<M> {
         knowns: &[u32],
         seed: &[f64],
     ) -> CallResult<Vec<f64>> {
-        if seed.len() != unknowns.len() {
-            return Err(CallError::new(format!(
-                "{fname}: {} seed values for {} unknowns",
-                seed.len(),
-                unknowns.len()
-            )));
-        }
-        if let Some(k) = seed.iter().position(|s| !s.is_finite()) {
-            return Err(CallError::new(format!(
-                "{fname}: seed value {} for {} is not finite",
-                seed[k],
-                Self::var_name(unknowns[k])
-            )));
-        }
+        Self::check_seed(fname, seed, unknowns, "unknowns")?;
         let mut out = Vec::with_capacity(knowns.len());
         let mut unit = vec![0.0; knowns.len()];
         for j in 0..knowns.len() {

@@ -37,25 +37,7 @@ static void log_message(fmi3InstanceEnvironment env, fmi3Status status, fmi3Stri
     fflush(stdout);
 }
 
-static void *lib;
-
-/* dlsym into a function pointer without an object-to-function pointer cast */
-static int load(void *fp, size_t size, const char *name)
-{
-    void *sym = dlsym(lib, name);
-    if (!sym) {
-        fprintf(stderr, "missing symbol %s: %s\n", name, dlerror());
-        return 0;
-    }
-    if (size != sizeof sym) {
-        fprintf(stderr, "function pointer size mismatch\n");
-        return 0;
-    }
-    memcpy(fp, &sym, sizeof sym);
-    return 1;
-}
-
-#define LOAD(var, name) ok &= load(&(var), sizeof(var), #name)
+#include "dl_load.h"
 
 #define CHECK(call)                                                          \
     do {                                                                     \

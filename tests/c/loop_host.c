@@ -20,20 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void *lib;
-
-static int load(void *fp, size_t size, const char *name)
-{
-    void *sym = dlsym(lib, name);
-    if (!sym || size != sizeof sym) {
-        fprintf(stderr, "missing symbol %s\n", name);
-        return 0;
-    }
-    memcpy(fp, &sym, sizeof sym);
-    return 1;
-}
-
-#define LOAD(var, name) ok &= load(&(var), sizeof(var), #name)
+#include "dl_load.h"
 
 #define CHECK(call)                                                              \
     do {                                                                         \
