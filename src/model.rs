@@ -69,6 +69,26 @@ pub const fn nominals<const N: usize>(states: &[StateVar; N]) -> [f64; N] {
     out
 }
 
+/// The Jacobian sparsity of a state table for the solver: bit `j` of row
+/// `i` set when der(state i) may depend on state j (its `depends_on`),
+/// restricted to the states in `active` (a bitmask: the others are not
+/// integrated in the current configuration, e.g. pressures that are
+/// algebraic when incompressible).
+pub fn sparsity<const N: usize>(states: &[StateVar], active: u32) -> [u32; N] {
+    std::array::from_fn(|i| {
+        if active >> i & 1 == 0 {
+            return 0;
+        }
+        states.get(i).map_or(0, |s| {
+            s.depends_on
+                .iter()
+                .filter_map(|d| states.iter().position(|t| t.name == *d))
+                .filter(|j| active >> j & 1 == 1)
+                .fold(0, |m, j| m | 1 << j)
+        })
+    })
+}
+
 /// A simulation model: a variable table, parameters read from the store at
 /// initialisation, a state integrated by `do_step`, outputs written back.
 pub trait Model: Sized + Clone + Serialize + DeserializeOwned + Send + 'static {

@@ -70,6 +70,14 @@ pub trait OdeSystem<const N: usize> {
     fn switching(&self, _t: f64, _x: &SVector<f64, N>) -> Option<f64> {
         None
     }
+
+    /// The Jacobian's sparsity: bit `j` of row `i` set when `f_i` may
+    /// depend on `x_j` (N ≤ 32). The finite-difference Jacobian then
+    /// perturbs structurally independent columns together (Curtis–Powell–
+    /// Reid grouping): fewer evaluations, the same numbers. `None`: dense.
+    fn sparsity(&self) -> Option<[u32; N]> {
+        None
+    }
 }
 
 /// Tolerances and step-size limits for [`Rodas4::integrate`].

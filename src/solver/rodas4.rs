@@ -313,12 +313,18 @@ impl Rodas4 {
         // Typical magnitude of a component that is "zero": abs_tol / rel_tol,
         // bounded to a sane range.
         let rel = if tol.rel > 0.0 { tol.rel } else { 1.0 };
-        let mut jac = SMatrix::<f64, N, N>::zeros();
-        let mut xp = *x;
-        for j in 0..N {
+        let increment = |j: usize, xj: f64| {
             let floor = (tol.abs[j] / rel).clamp(1e-10, 1.0);
+            sqrt_eps * xj.abs().max(floor)
+        };
+        let grouped = sys
+            .sparsity()
+            .and_then(|rows| self.grouped_jacobian(sys, t, x, &f0, &rows, increment));
+        let mut jac = grouped.unwrap_or_else(SMatrix::<f64, N, N>::zeros);
+        let mut xp = *x;
+        for j in (0..N).filter(|_| grouped.is_none()) {
             let xj = x[j];
-            let mut dx = sqrt_eps * xj.abs().max(floor);
+            let mut dx = increment(j, xj);
             // Use the increment that is exactly representable.
             xp[j] = xj + dx;
             dx = xp[j] - xj;
@@ -354,6 +360,59 @@ impl Rodas4 {
         }
         self.stats.jacobian_evals += 1;
         Some(Linearisation { f0, jac, ft })
+    }
+
+    /// The forward-difference Jacobian with structurally independent columns
+    /// perturbed together (greedy Curtis–Powell–Reid grouping of the
+    /// sparsity `rows`). Each column gets the increment and the quotient the
+    /// dense loop gives it, and a row that does not depend on the other
+    /// columns of its group evaluates exactly as if they were unperturbed,
+    /// so the result is the dense one. `None` (the caller goes dense) when
+    /// a perturbed evaluation is not finite.
+    fn grouped_jacobian<const N: usize, S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        x: &SVector<f64, N>,
+        f0: &SVector<f64, N>,
+        rows: &[u32; N],
+        increment: impl Fn(usize, f64) -> f64,
+    ) -> Option<SMatrix<f64, N, N>> {
+        // rows each column reaches
+        let cols: [u32; N] = std::array::from_fn(|j| {
+            (0..N)
+                .filter(|i| rows[*i] >> j & 1 == 1)
+                .fold(0, |m, i| m | 1 << i)
+        });
+        let mut jac = SMatrix::<f64, N, N>::zeros();
+        let mut done = 0u32;
+        while done.count_ones() < N as u32 {
+            // a group: columns whose rows do not overlap
+            let (mut group, mut reach) = (0u32, 0u32);
+            for j in 0..N {
+                if done >> j & 1 == 0 && cols[j] & reach == 0 {
+                    group |= 1 << j;
+                    reach |= cols[j];
+                }
+            }
+            let mut xp = *x;
+            let mut dx = [0.0; N];
+            for j in (0..N).filter(|j| group >> j & 1 == 1) {
+                xp[j] = x[j] + increment(j, x[j]);
+                dx[j] = xp[j] - x[j];
+            }
+            let fp = self.eval(sys, t, &xp);
+            if !all_finite(&fp) {
+                return None;
+            }
+            for j in (0..N).filter(|j| group >> j & 1 == 1) {
+                for i in (0..N).filter(|i| cols[j] >> i & 1 == 1) {
+                    jac[(i, j)] = (fp[i] - f0[i]) / dx[j];
+                }
+            }
+            done |= group;
+        }
+        jac.iter().all(|v| v.is_finite()).then_some(jac)
     }
 
     /// Hairer's starting-step heuristic (as in `hinit` of his codes), for an

@@ -430,3 +430,119 @@ fn reset_and_noop_interval() {
     solver.reset();
     assert_eq!(solver, Rodas4::new());
 }
+
+// ---------------------------------------------------------------------------
+// Switching and the grouped Jacobian.
+// ---------------------------------------------------------------------------
+
+/// A ball under gravity: x = (height, velocity), switching at height 0.
+struct Falling;
+
+impl OdeSystem<2> for Falling {
+    fn rhs(&self, _t: f64, x: &SVector<f64, 2>) -> SVector<f64, 2> {
+        SVector::<f64, 2>::new(x[1], -9.81)
+    }
+    fn switching(&self, _t: f64, x: &SVector<f64, 2>) -> Option<f64> {
+        Some(x[0])
+    }
+}
+
+#[test]
+fn integration_stops_just_past_the_switch() {
+    // from 1 m at rest the ball reaches 0 at t = sqrt(2/g)
+    let mut s = Rodas4::new();
+    let opts = SolverOptions::<2>::scaled(1e-8, [1.0, 1.0], 1.0);
+    let mut x = [1.0, 0.0];
+    let ts = s
+        .advance_to_switch(&Falling, &opts, 0.0, 2.0, &mut x)
+        .expect("integrates")
+        .expect("the switch is inside the interval");
+    let exact = (2.0f64 / 9.81).sqrt();
+    assert!((ts - exact).abs() < 1e-7, "{ts} vs {exact}");
+    assert!(x[0] < 0.0 && x[0] > -1e-6, "just past the switch: {}", x[0]);
+    // with nothing to switch, the same call integrates to its end
+    let mut y = [5.0, 0.0];
+    let end = s
+        .advance_to_switch(&Falling, &opts, 0.0, 0.5, &mut y)
+        .expect("integrates");
+    assert!(end.is_none() && (y[0] - (5.0 - 0.5 * 9.81 * 0.25)).abs() < 1e-7);
+}
+
+/// The same system without its sparsity: the dense Jacobian.
+struct Dense<'a, S>(&'a S);
+
+impl<const N: usize, S: OdeSystem<N>> OdeSystem<N> for Dense<'_, S> {
+    fn rhs(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
+        self.0.rhs(t, x)
+    }
+    fn switching(&self, t: f64, x: &SVector<f64, N>) -> Option<f64> {
+        self.0.switching(t, x)
+    }
+}
+
+fn grouped_matches_dense<const N: usize, S: OdeSystem<N>>(
+    sys: &S,
+    opts: &SolverOptions<N>,
+    x0: [f64; N],
+    t1: f64,
+) {
+    let (mut a, mut b) = (Rodas4::new(), Rodas4::new());
+    let (mut xa, mut xb) = (x0, x0);
+    let mut t = 0.0;
+    while t < t1 {
+        let ta = a
+            .advance_to_switch(sys, opts, t, t1, &mut xa)
+            .expect("grouped");
+        let tb = b
+            .advance_to_switch(&Dense(sys), opts, t, t1, &mut xb)
+            .expect("dense");
+        assert_eq!(ta, tb);
+        t = ta.unwrap_or(t1);
+        if ta.is_some() {
+            break;
+        }
+    }
+    // the grouped columns are the dense ones bit for bit: the same steps
+    assert_eq!(xa.map(f64::to_bits), xb.map(f64::to_bits));
+    assert_eq!(a.stats.accepted, b.stats.accepted);
+    assert!(
+        a.stats.rhs_evals < b.stats.rhs_evals,
+        "fewer evaluations: {} vs {}",
+        a.stats.rhs_evals,
+        b.stats.rhs_evals
+    );
+}
+
+#[test]
+fn grouped_jacobian_is_the_dense_one_with_fewer_evaluations() {
+    use crate::models::hydrostatic_guide::{self as guide, GuideOde};
+    use crate::models::servo_valve::{self as valve, Friction, ValveOde};
+    use crate::variables::Store;
+    for compressible in [false, true] {
+        let mut store = Store::new(valve::VARIABLES);
+        store.set_boolean(valve::V::compressible as u32, compressible);
+        store.set_real(valve::V::i_diff as u32, 0.012);
+        let p = valve::params::ValveParams::from_store(&store);
+        let u = valve::Inputs::from_store(&store);
+        let ode = ValveOde {
+            p: &p,
+            u,
+            t0: 0.0,
+            friction: Friction::Sliding(1.0),
+        };
+        // from null, the 12 mA current pulls the spool open
+        let x0 = [0.0, 0.0, 0.0, 0.0, 0.0, 3.4e6, 3.4e6];
+        let opts = SolverOptions::scaled(1e-6, valve::STATES.map(|s| s.nominal), 1e-3);
+        grouped_matches_dense(&ode, &opts, x0, 2e-3);
+
+        let mut store = Store::new(guide::VARIABLES);
+        store.set_boolean(guide::G::compressible as u32, compressible);
+        store.set_real(guide::G::F_ext as u32, 60.0);
+        let p = guide::params::GuideParams::from_store(&store).expect("calibrates");
+        let u = guide::Inputs::from_store(&store);
+        let x0: [f64; 7] = guide::HydrostaticGuide::steady_state(&p, &u).into();
+        let ode = GuideOde { p: &p, u };
+        let opts = SolverOptions::scaled(1e-6, guide::STATES.map(|s| s.nominal), 1e-2);
+        grouped_matches_dense(&ode, &opts, x0, 5e-3);
+    }
+}

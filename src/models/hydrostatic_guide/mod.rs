@@ -272,6 +272,12 @@ impl OdeSystem<N> for GuideOde<'_> {
     fn rhs(&self, t: f64, x: &State) -> State {
         State::from(rhs(self.p, &self.u, t, &(*x).into()))
     }
+
+    fn sparsity(&self) -> Option<[u32; N]> {
+        // P2, P2', P3 are states only when compressible
+        let active = if self.p.compressible { 0x7f } else { 0x0f };
+        Some(crate::model::sparsity(&STATES, active))
+    }
 }
 
 /// Every output that depends on the state and the inputs, in any scalar

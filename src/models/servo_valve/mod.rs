@@ -294,6 +294,12 @@ impl OdeSystem<N> for ValveOde<'_> {
     fn switching(&self, _t: f64, x: &State) -> Option<f64> {
         friction_switch(self.p, &self.u, self.friction, &(*x).into())
     }
+
+    fn sparsity(&self) -> Option<[u32; N]> {
+        // the nozzle-chamber pressures are states only when compressible
+        let active = if self.p.compressible { 0x7f } else { 0x1f };
+        Some(crate::model::sparsity(&STATES, active))
+    }
 }
 
 /// A communication step with more stick/slip switches than this is an error
