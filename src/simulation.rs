@@ -102,9 +102,10 @@ pub struct Simulation<M: Model> {
     outputs_dirty: bool,
 }
 
-/// Magic and version of serialised FMU states.
+/// Magic and version of serialised FMU states (3: the valve's stick/slip
+/// state; a state of an earlier build is refused by its version).
 const STATE_MAGIC: &[u8; 4] = b"HSv1";
-const STATE_VERSION: u16 = 2;
+const STATE_VERSION: u16 = 3;
 
 impl<M: Model> Default for Simulation<M> {
     fn default() -> Self {
