@@ -65,12 +65,7 @@ fn null_pressure_is_half_supply_by_design_rule_40() {
 #[test]
 fn flapper_linearisation_matches_eq_24() {
     let (p, u) = setup();
-    let ode = ValveOde {
-        p: &p,
-        u,
-        t0: 0.0,
-        friction: Friction::Sliding(1.0),
-    };
+    let ode = ValveOde::new(&p, u, 0.0, Friction::Sliding(1.0));
     let x0 = SVector::<f64, N>::zeros();
     let j = jacobian(&ode, &x0);
     let k_phi = 1.0 / (2.0 * MU0 * p.s_pole);
@@ -94,12 +89,7 @@ fn flapper_linearisation_matches_eq_24() {
 #[test]
 fn spool_linearisation_matches_eq_41() {
     let (p, u) = setup();
-    let ode = ValveOde {
-        p: &p,
-        u,
-        t0: 0.0,
-        friction: Friction::Sliding(1.0),
-    };
+    let ode = ValveOde::new(&p, u, 0.0, Friction::Sliding(1.0));
     let x0 = SVector::<f64, N>::zeros();
     let j = jacobian(&ode, &x0);
     let ps = u.ps;
@@ -133,12 +123,7 @@ fn spool_linearisation_matches_eq_41() {
 #[test]
 fn current_to_spool_matches_eq_43_and_the_100_hz_break() {
     let (p, u) = setup();
-    let ode = ValveOde {
-        p: &p,
-        u,
-        t0: 0.0,
-        friction: Friction::Sliding(1.0),
-    };
+    let ode = ValveOde::new(&p, u, 0.0, Friction::Sliding(1.0));
     let x0 = SVector::<f64, N>::zeros();
     let j = jacobian(&ode, &x0);
     let k_phi = 1.0 / (2.0 * MU0 * p.s_pole);

@@ -389,10 +389,10 @@ impl Rodas4 {
         while done.count_ones() < N as u32 {
             // a group: columns whose rows do not overlap
             let (mut group, mut reach) = (0u32, 0u32);
-            for j in 0..N {
-                if done >> j & 1 == 0 && cols[j] & reach == 0 {
+            for (j, reaches) in cols.iter().enumerate() {
+                if done >> j & 1 == 0 && reaches & reach == 0 {
                     group |= 1 << j;
-                    reach |= cols[j];
+                    reach |= reaches;
                 }
             }
             let mut xp = *x;

@@ -524,12 +524,7 @@ fn grouped_jacobian_is_the_dense_one_with_fewer_evaluations() {
         store.set_real(valve::V::i_diff as u32, 0.012);
         let p = valve::params::ValveParams::from_store(&store);
         let u = valve::Inputs::from_store(&store);
-        let ode = ValveOde {
-            p: &p,
-            u,
-            t0: 0.0,
-            friction: Friction::Sliding(1.0),
-        };
+        let ode = ValveOde::new(&p, u, 0.0, Friction::Sliding(1.0));
         // from null, the 12 mA current pulls the spool open
         let x0 = [0.0, 0.0, 0.0, 0.0, 0.0, 3.4e6, 3.4e6];
         let opts = SolverOptions::scaled(1e-6, valve::STATES.map(|s| s.nominal), 1e-3);

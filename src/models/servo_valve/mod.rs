@@ -161,6 +161,34 @@ pub struct ValveOde<'a> {
     pub u: Inputs,
     pub t0: f64,
     pub friction: Friction,
+    /// The applied current at the last time asked (the dither's sine is
+    /// the same for every evaluation at one instant: the Jacobian's
+    /// columns, a step's last stages and the next step's start).
+    applied: std::cell::Cell<(f64, f64)>,
+}
+
+impl<'a> ValveOde<'a> {
+    pub fn new(p: &'a ValveParams, u: Inputs, t0: f64, friction: Friction) -> Self {
+        ValveOde {
+            p,
+            u,
+            t0,
+            friction,
+            applied: std::cell::Cell::new((f64::NAN, 0.0)),
+        }
+    }
+
+    /// The applied current (with dither) at `t`.
+    #[inline]
+    fn applied_at(&self, t: f64) -> f64 {
+        let (tc, i) = self.applied.get();
+        if tc == t {
+            return i;
+        }
+        let i = self.u.current(t, self.t0);
+        self.applied.set((t, i));
+        i
+    }
 }
 
 /// Nozzle back pressures for state `x`: (p0, p0′, cavitating).
@@ -177,19 +205,17 @@ pub fn back_pressures<T: Real>(p: &ValveParams, u: &Inputs<T>, x: &[T; N]) -> (T
     (p0, p1, c0 || c1)
 }
 
-/// The right-hand side at `t` (dither phase from `t0`) in friction state
-/// `friction`, in any scalar.
+/// The right-hand side for the applied current `i_applied` (the input with
+/// its dither at the instant) in friction state `friction`, in any scalar.
 #[inline]
 pub fn rhs<T: Real>(
     p: &ValveParams,
     u: &Inputs<T>,
     friction: Friction,
-    t0: f64,
-    t: f64,
+    i_applied: T,
     x: &[T; N],
 ) -> [T; N] {
     let (theta, omega, y, v, i_m) = (x[0], x[1], x[2], x[3], x[4]);
-    let i_applied = u.current(t, t0);
     let zero = T::cst(0.0);
     let mut dx = [zero; N];
     dx[0] = omega;
@@ -281,14 +307,8 @@ pub fn friction_at_rest(p: &ValveParams, u: &Inputs, x: &[f64; N]) -> Friction {
 impl OdeSystem<N> for ValveOde<'_> {
     #[inline]
     fn rhs(&self, t: f64, x: &State) -> State {
-        State::from(rhs(
-            self.p,
-            &self.u,
-            self.friction,
-            self.t0,
-            t,
-            &(*x).into(),
-        ))
+        let i = self.applied_at(t);
+        State::from(rhs(self.p, &self.u, self.friction, i, &(*x).into()))
     }
 
     fn switching(&self, _t: f64, x: &State) -> Option<f64> {
@@ -424,15 +444,8 @@ impl Model for ServoValve {
         input: &dyn Fn(u32) -> T,
     ) -> Vec<T> {
         let u = Inputs::read(store, input);
-        rhs(
-            &self.params,
-            &u,
-            self.friction,
-            self.t0,
-            t,
-            &autodiff::array(x),
-        )
-        .to_vec()
+        let i = u.current(t, self.t0);
+        rhs(&self.params, &u, self.friction, i, &autodiff::array(x)).to_vec()
     }
 
     fn outputs_in<T: Real>(
@@ -504,12 +517,7 @@ impl Model for ServoValve {
         let (mut x, mut friction) = (self.x, self.friction);
         let mut t0 = t;
         for _ in 0..MAX_SWITCHES_PER_STEP {
-            let ode = ValveOde {
-                p: &self.params,
-                u,
-                t0: self.t0,
-                friction,
-            };
+            let ode = ValveOde::new(&self.params, u, self.t0, friction);
             match self
                 .solver
                 .advance_to_switch(&ode, &opts, t0, t + h, &mut x)?
