@@ -102,6 +102,12 @@ pub struct Simulation<M: Model> {
     outputs_dirty: bool,
 }
 
+/// Whether some event indicator changed sign between `a` and `b` (the
+/// state-event test of early return and of co-simulation Event Mode).
+pub fn crossed(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).any(|(x, y)| (*x > 0.0) != (*y > 0.0))
+}
+
 /// Magic and version of serialised FMU states (3: the valve's stick/slip
 /// state; a state of an earlier build is refused by its version).
 const STATE_MAGIC: &[u8; 4] = b"HSv1";
@@ -605,7 +611,6 @@ impl<M: Model> Simulation<M> {
             }
         }
         let full = self.do_step(t, h)?;
-        let crossed = |a: &[f64], b: &[f64]| a.iter().zip(b).any(|(x, y)| (*x > 0.0) != (*y > 0.0));
         let z0 = m0.event_indicators(&self.store, t);
         let z1 = self.indicator_values();
         if !crossed(&z0, &z1) {

@@ -54,8 +54,8 @@ pub unsafe extern "C" fn fmi3DoStep(
             let t1 = inst.slave.time();
             let event_met = watch.is_some_and(|(z0, te)| {
                 let z1 = inst.slave.indicator_values();
-                let crossed = z0.iter().zip(&z1).any(|(a, b)| (*a > 0.0) != (*b > 0.0));
-                crossed || te.is_some_and(|te| te <= t1 + 4.0 * f64::EPSILON * t1.abs().max(1.0))
+                crate::simulation::crossed(&z0, &z1)
+                    || te.is_some_and(|te| te <= t1 + 4.0 * f64::EPSILON * t1.abs().max(1.0))
             });
             if inst.recorder.is_some() {
                 let t = inst.slave.time();
