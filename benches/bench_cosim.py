@@ -3,11 +3,17 @@ axis, guide; 8 s, 1 ms communication step) in each engine:
 
 - fmpy master (scripts/nc_axis_fmpy.py), Gauss-Seidel and Jacobi
 - libcosim (scripts/nc_axis_libcosim.py, loads the SSP itself)
-- the Rust demo (`viewer demo`, through the FMI ABI with the `fmi` crate; its
-  own timing of the coupled loop, which also records the three FMUs to Rerun)
-- the dask sweep, per point and in throughput over a 2-worker LocalCluster
+- the Rust demo (`viewer demo`, through the FMI ABI with its own dlopen host;
+  its own timing of the coupled loop), with the three FMUs recording to Rerun
+  and with `--no-fmu-recording`
+- the dask sweep, per point and in throughput (points per minute) over a
+  2-worker LocalCluster
 
-Best of three for the Python engines; ratios are to the Rust demo.
+Best of three for every engine; ratios are to the Rust demo without
+recording. That run is almost all FMU time (the Rust master's own work is a
+few get/set calls per step), so for the Python engines and libcosim
+"host share" = 1 - (Rust demo, no recording) / (engine): the part of their
+time that is the host, not the FMUs.
 
     .venv/bin/python benches/bench_cosim.py
 """
@@ -38,19 +44,24 @@ def best(f, n=3):
     return min(runs)
 
 
-def rust_demo():
+def rust_demo(record):
     target = os.environ.get("CARGO_TARGET_DIR", str(REPO / "target"))
     viewer = pathlib.Path(target) / "release" / "viewer"
-    with tempfile.TemporaryDirectory() as d:
-        r = subprocess.run([str(viewer), "demo", "--out", d, "--no-open"], capture_output=True, text=True,
-                           check=True, env={**os.environ, "HYDROSERVO_FMU_DIR": str(REPO / "target" / "fmu")})
-    m = re.search(r"wall time ([0-9.]+) s for ([0-9.]+) s simulated", r.stdout)
-    return float(m.group(1))
+    walls = []
+    for _ in range(3):
+        with tempfile.TemporaryDirectory() as d:
+            cmd = [str(viewer), "demo", "--out", d, "--no-open"] + ([] if record else ["--no-fmu-recording"])
+            r = subprocess.run(cmd, capture_output=True, text=True, check=True,
+                               env={**os.environ, "HYDROSERVO_FMU_DIR": str(REPO / "target" / "fmu")})
+        m = re.search(r"wall time ([0-9.]+) s for ([0-9.]+) s simulated", r.stdout)
+        walls.append(float(m.group(1)))
+    return min(walls)
 
 
 def main():
     rows = {
-        "Rust demo (dlopen host, Gauss-Seidel, recording)": rust_demo(),
+        "Rust demo (dlopen host, Gauss-Seidel, no recording)": rust_demo(False),
+        "Rust demo (dlopen host, Gauss-Seidel, three FMUs recording)": rust_demo(True),
         "fmpy master, Gauss-Seidel": best(lambda: nc_axis_fmpy.run(1e-3, STOP)),
         "fmpy master, Jacobi": best(lambda: nc_axis_fmpy.run(1e-3, STOP, jacobi=True)),
         "libcosim (libcosimpy 0.0.6, Jacobi)": best(lambda: nc_axis_libcosim.run(1e-3, STOP)),
@@ -60,11 +71,14 @@ def main():
     nc_axis_sweep.run_sweep(points, stop=STOP, show_progress=False)
     sweep = time.perf_counter() - t
     rows["dask sweep, 8 points on 2 workers (per point, incl. cluster start)"] = sweep / len(points)
-    ref = rows["Rust demo (dlopen host, Gauss-Seidel, recording)"]
+    ref = rows["Rust demo (dlopen host, Gauss-Seidel, no recording)"]
     print(f"coupled NC axis, {STOP:g} s simulated at 1 ms")
     for name, wall in rows.items():
+        host = "" if name.startswith(("Rust", "dask")) else f", host share {max(0.0, 1 - ref / wall):4.0%}"
         print(f"  {name:70s} {wall / STOP * 1e3:7.1f} ms per simulated second"
-              f"  ({STOP / wall:5.1f}x real time, {wall / ref:4.2f}x the Rust demo)")
+              f"  ({STOP / wall:5.1f}x real time, {wall / ref:4.2f}x the Rust demo{host})")
+    print(f"  dask sweep throughput: {len(points) / sweep * 60:.1f} points per minute on 2 workers"
+          f" ({STOP:g} s simulated per point)")
 
 
 if __name__ == "__main__":

@@ -23,11 +23,12 @@ declare -A why=(
     [python3-venv]="python3 -m venv (the test command makes .venv)"
     [libc6-dev]="C headers for the C host test (tests/c/host.c)"
     [valgrind]="memcheck of the C host session (tests/python/test_c_host.py)"
+    [chromium]="headless screenshots of the HTML test reports (tests/python/test_reports.py)"
 )
 PY=${PYTHON:-python3}
 need=()
 if command -v dpkg >/dev/null 2>&1; then
-    for p in mesa-vulkan-drivers libc6-dev valgrind; do
+    for p in mesa-vulkan-drivers libc6-dev valgrind chromium; do
         dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
     done
     "$PY" -c 'import ensurepip' >/dev/null 2>&1 || need+=(python3-venv)

@@ -9,6 +9,7 @@
 
 mod bench;
 mod cargo_env;
+mod compat;
 mod demo;
 mod docs;
 mod package;
@@ -40,8 +41,21 @@ fn main() -> ExitCode {
     }
     match package::package_all(write_xml) {
         Ok(paths) => {
-            for p in paths {
+            for p in &paths {
                 println!("packaged {}", p.display());
+            }
+            let out_dir = paths.first().and_then(|p| p.parent());
+            match out_dir.map(compat::write_all) {
+                Some(Ok(dirs)) => {
+                    for d in dirs {
+                        println!("reference result {}", d.display());
+                    }
+                }
+                Some(Err(e)) => {
+                    eprintln!("fmu: reference results failed: {e}");
+                    return ExitCode::FAILURE;
+                }
+                None => {}
             }
         }
         Err(e) => {

@@ -68,8 +68,13 @@ pub fn run(out: &mut Output, ssp: Option<&Path>) -> Result<String, String> {
         return Err(format!("{}: no such SSP archive", ssp_path.display()));
     }
     let (sys, fmus) = ssp::load_with_fmus(&ssp_path)?;
+    let recording = out.fmu_recording;
     let mut m = Master::start(&sys, &fmus, |name| {
-        vec![("rerun_recording".to_string(), Param::Str(out.part(name)))]
+        if recording {
+            vec![("rerun_recording".to_string(), Param::Str(out.part(name)))]
+        } else {
+            Vec::new()
+        }
     })?;
     let by_model = |model: &str| {
         fmus.iter().position(|f| f.md.model_name == model).ok_or_else(|| {
@@ -193,9 +198,14 @@ pub fn run(out: &mut Output, ssp: Option<&Path>) -> Result<String, String> {
         straight * 1e6
     );
     s += &format!(
-        "\n  wall time {wall:.2} s for {:.0} s simulated ({:.3} s per simulated second, three FMUs recording)",
+        "\n  wall time {wall:.2} s for {:.0} s simulated ({:.3} s per simulated second, {})",
         n as f64 * h,
-        wall / (n as f64 * h)
+        wall / (n as f64 * h),
+        if recording {
+            "three FMUs recording"
+        } else {
+            "FMU recordings off"
+        }
     );
     Ok(s)
 }

@@ -212,6 +212,11 @@ impl Fmu {
         })
     }
 
+    /// The FMU's `documentation/index.html`, when it has one.
+    pub fn documentation(&self) -> Option<String> {
+        std::fs::read_to_string(self.dir.join("documentation").join("index.html")).ok()
+    }
+
     /// The causality of `name` ("input", "output", "parameter", …).
     pub fn causality(&self, name: &str) -> Option<&str> {
         self.md.variable(name).map(|v| v.causality.as_str())

@@ -19,6 +19,7 @@ mod master;
 mod measure;
 mod model_description;
 mod out;
+mod report;
 mod scenarios;
 mod ssp;
 
@@ -29,12 +30,15 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(name) = args.first().cloned() else {
         eprintln!(
-            "usage: viewer <scenario> [--out DIR] [--no-open]; viewer demo [SYSTEM.ssp]; `viewer list` shows the scenarios"
+            "usage: viewer <scenario> [--out DIR] [--no-open]; viewer demo [SYSTEM.ssp] [--no-fmu-recording]; `viewer list` shows the scenarios"
         );
         return ExitCode::FAILURE;
     };
     if name == "debug" {
         return debug::main(&args[1..]);
+    }
+    if name == "report" {
+        return report::main(&args[1..]);
     }
     if name == "list" {
         for (n, d) in scenarios::NAMES {
@@ -60,6 +64,7 @@ fn main() -> ExitCode {
         return ExitCode::FAILURE;
     }
     let mut out = out::Output::new(&name, &dir);
+    out.fmu_recording = !args.iter().any(|a| a == "--no-fmu-recording");
     let summary = match scenarios::run(&name, &mut out, ssp.as_deref()) {
         Ok(s) => s,
         Err(e) => {

@@ -12,6 +12,9 @@ pub struct Output {
     pub parts: Vec<PathBuf>,
     /// Layout files merged in (never deleted).
     pub layouts: Vec<PathBuf>,
+    /// Whether the FMU instances record themselves (`--no-fmu-recording`
+    /// turns it off: the demo then times the FMUs and the master alone).
+    pub fmu_recording: bool,
 }
 
 impl Output {
@@ -22,6 +25,7 @@ impl Output {
             recording_id: format!("hydroservo-{name}"),
             parts: Vec::new(),
             layouts: Vec::new(),
+            fmu_recording: true,
         }
     }
 
@@ -60,6 +64,14 @@ impl Output {
             .join(format!("{model}.rbl"));
         if p.exists() {
             self.layouts.push(p);
+        }
+    }
+
+    /// Remove the parts written so far (a run that failed leaves no
+    /// half-made recording behind).
+    pub fn discard(&self) {
+        for p in &self.parts {
+            let _ = std::fs::remove_file(p);
         }
     }
 

@@ -1,0 +1,214 @@
+//! `viewer report valve|guide|all [--fmu PATH]... [--set NAME=VALUE[UNIT]]... [--out DIR]`
+//!
+//! Test reports measured on the FMUs through the FMI ABI: the servo valve's
+//! data sheet after ISO 10770-1 and the guide's stiffness report. Each
+//! writes `DIR/<Model>-report.html` (self-contained: inline SVG, tables, the
+//! parameters, the FMU's instantiation token, the date),
+//! `DIR/<Model>-report/*.csv` (the data of every plot, and `summary.csv`:
+//! every number of the report) and `DIR/<Model>-report.rrd` (the runs).
+
+mod bench;
+mod charact;
+#[cfg(test)]
+mod charact_tests;
+mod guide;
+mod page;
+mod plot;
+mod valve;
+mod valve_dynamic;
+
+use crate::host::{fmu_dir, Fmu, Param};
+use crate::model_description::VarType;
+use crate::out::Output;
+use bench::Bench;
+use page::Page;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const USAGE: &str =
+    "usage: viewer report valve|guide|all [--fmu PATH]... [--set NAME=VALUE[UNIT]]... [--out DIR]";
+
+/// The reports, by command word and model.
+const REPORTS: [(&str, &str); 2] = [("valve", "ServoValve"), ("guide", "HydrostaticGuide")];
+
+pub fn main(args: &[String]) -> ExitCode {
+    match run(args) {
+        Ok(lines) => {
+            for l in lines {
+                println!("{l}");
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("viewer report: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+struct Options {
+    which: Vec<&'static str>,
+    out: PathBuf,
+    fmus: Vec<PathBuf>,
+    sets: Vec<String>,
+}
+
+fn options(args: &[String]) -> Result<Options, String> {
+    let what = args.first().ok_or(USAGE)?;
+    let which: Vec<&'static str> = match what.as_str() {
+        "all" => REPORTS.iter().map(|r| r.1).collect(),
+        w => vec![
+            REPORTS
+                .iter()
+                .find(|r| r.0 == w)
+                .ok_or_else(|| format!("unknown report '{w}'; {USAGE}"))?
+                .1,
+        ],
+    };
+    let mut o = Options {
+        which,
+        out: PathBuf::from("."),
+        fmus: Vec::new(),
+        sets: Vec::new(),
+    };
+    let mut it = args[1..].iter();
+    while let Some(a) = it.next() {
+        let mut value = || {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{a} needs a value; {USAGE}"))
+        };
+        match a.as_str() {
+            "--out" => o.out = PathBuf::from(value()?),
+            "--fmu" => o.fmus.push(PathBuf::from(value()?)),
+            "--set" => o.sets.push(value()?),
+            _ => return Err(format!("unknown option '{a}'; {USAGE}")),
+        }
+    }
+    Ok(o)
+}
+
+fn run(args: &[String]) -> Result<Vec<String>, String> {
+    let o = options(args)?;
+    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
+    // every --fmu names its model in its modelDescription.xml
+    let mut given = Vec::new();
+    for path in &o.fmus {
+        let fmu = Fmu::load_path(path, "")?;
+        let model = fmu.md.model_name.clone();
+        if !REPORTS.iter().any(|r| r.1 == model) {
+            return Err(format!(
+                "{}: model '{model}' has no report (reports: {})",
+                path.display(),
+                REPORTS.iter().map(|r| r.1).collect::<Vec<_>>().join(", ")
+            ));
+        }
+        given.push((model, path.clone()));
+    }
+    if given.is_empty() {
+        crate::host::ensure_fmus()?;
+    }
+    let mut lines = Vec::new();
+    let mut used_sets = vec![false; o.sets.len()];
+    for model in &o.which {
+        let path = given
+            .iter()
+            .find(|(m, _)| m == model)
+            .map(|(_, p)| p.clone())
+            .unwrap_or_else(|| fmu_dir().join(format!("{model}.fmu")));
+        if !given.is_empty() && !given.iter().any(|(m, _)| m == model) && o.which.len() > 1 {
+            continue; // `all --fmu X.fmu`: the report of X's model only
+        }
+        let fmu = Fmu::load_path(&path, model)?;
+        let mut sets = Vec::new();
+        for (k, s) in o.sets.iter().enumerate() {
+            if let Some(p) = parse_set(&fmu, s)? {
+                used_sets[k] = true;
+                sets.push(p);
+            }
+        }
+        let wall = std::time::Instant::now();
+        let name = format!("{model}-report");
+        let mut out = Output::new(&name, &o.out);
+        out.layout(model);
+        let mut page = Page::new(&title(model), &o.out.join(&name));
+        let mut bench = Bench::new(&fmu, sets, &mut out);
+        let measured = match *model {
+            "ServoValve" => valve::report(&mut bench, &mut page),
+            "HydrostaticGuide" => guide::report(&mut bench, &mut page),
+            m => Err(format!("no report for {m}")),
+        };
+        if let Err(e) = measured {
+            // the instances are freed (their recordings closed) with the bench
+            drop(bench);
+            out.discard();
+            return Err(format!("{model}: {e} (nothing written for {model})"));
+        }
+        let header = bench.header(&path)?;
+        let summary = bench.write_summary(&o.out.join(&name))?;
+        let html_path = o.out.join(format!("{name}.html"));
+        std::fs::write(&html_path, page.html(&header))
+            .map_err(|e| format!("{}: {e}", html_path.display()))?;
+        drop(bench);
+        let rrd = out.finish()?;
+        lines.push(format!(
+            "{model}: wrote {} ({} plots' data and {} in {}), {} — {:.1} s",
+            html_path.display(),
+            page.csv_files.len(),
+            summary.display(),
+            o.out.join(&name).display(),
+            rrd.display(),
+            wall.elapsed().as_secs_f64()
+        ));
+    }
+    if let Some(k) = used_sets.iter().position(|u| !u) {
+        return Err(format!(
+            "--set {}: no reported FMU has that variable",
+            o.sets[k]
+        ));
+    }
+    Ok(lines)
+}
+
+fn title(model: &str) -> String {
+    match model {
+        "ServoValve" => "ServoValve — test report (after ISO 10770-1)".into(),
+        "HydrostaticGuide" => "HydrostaticGuide — stiffness and guide-error report".into(),
+        m => format!("{m} — test report"),
+    }
+}
+
+/// `NAME=VALUE[UNIT]` for `fmu`: `None` when it has no such variable.
+fn parse_set(fmu: &Fmu, s: &str) -> Result<Option<(String, Param)>, String> {
+    let (name, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("--set {s}: give NAME=VALUE[UNIT], e.g. --set p_S=50kgf/cm2"))?;
+    let Some(v) = fmu.md.variable(name.trim()) else {
+        return Ok(None);
+    };
+    let value = value.trim();
+    let param = match v.ty {
+        VarType::Boolean => match value {
+            "true" | "1" => Param::Bool(true),
+            "false" | "0" => Param::Bool(false),
+            _ => return Err(format!("--set {s}: {name} is Boolean: give true or false")),
+        },
+        VarType::String => Param::Str(value.to_string()),
+        _ => {
+            let split = value
+                .find(|c: char| !(c.is_ascii_digit() || "+-.eE".contains(c)))
+                .unwrap_or(value.len());
+            let (num, unit) = value.split_at(split);
+            let x: f64 = num.parse().map_err(|_| {
+                format!("--set {s}: '{num}' is not a number (NAME=VALUE[UNIT], e.g. 50kgf/cm2)")
+            })?;
+            let unit = unit.trim();
+            let si = fmu
+                .md
+                .to_own_unit(v, x, (!unit.is_empty()).then_some(unit))
+                .map_err(|e| format!("--set {s}: {e}"))?;
+            Param::Real(si)
+        }
+    };
+    Ok(Some((v.name.clone(), param)))
+}
