@@ -13,7 +13,7 @@ use hydroservo::models::hydrostatic_guide::{HydrostaticGuide, G};
 use hydroservo::models::servo_valve::{ServoValve, V};
 use hydroservo::simulation::Simulation;
 use hydroservo::units::{KGF, L_PER_MIN};
-use hydroservo::variables::Var;
+use hydroservo::variables::{Causality, Start, Var};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -125,12 +125,33 @@ fn input_csv(table: &[Var], e: &Experiment) -> Result<String, String> {
     Ok(csv(&header, &rows))
 }
 
+/// The experiment with every other Real input of the table added at its
+/// start value (a complete input file: hosts warn about missing inputs).
+fn with_all_inputs(table: &[Var], e: &Experiment) -> Experiment {
+    let mut inputs = Vec::new();
+    for v in table.iter().filter(|v| v.causality == Causality::Input) {
+        if let Some(given) = e.inputs.iter().find(|(vr, _)| *vr == v.vr) {
+            inputs.push(given.clone());
+        } else if let Start::Real(x) = v.start {
+            inputs.push((v.vr, vec![(0.0, x)]));
+        }
+    }
+    Experiment {
+        stop: e.stop,
+        step: e.step,
+        inputs,
+        outputs: e.outputs.clone(),
+        what: e.what,
+    }
+}
+
 fn write<M: Model>(
     dir: &Path,
     model: &str,
     table: &[Var],
     e: &Experiment,
 ) -> Result<PathBuf, String> {
+    let e = &with_all_inputs(table, e);
     let d = dir.join(model);
     std::fs::create_dir_all(&d).map_err(|err| format!("{}: {err}", d.display()))?;
     let put = |file: String, text: String| {
@@ -167,8 +188,9 @@ fn write<M: Model>(
     );
     if !e.inputs.is_empty() {
         readme.push_str(&format!(
-            "- `{model}_in.csv`: the inputs, piecewise constant (a change is two rows at the same time); \
-             the FMU holds each input over a communication step, so the value at a step's start applies.\n"
+            "- `{model}_in.csv`: every input, piecewise constant (a change is two rows at the same time; \
+             the inputs that do not change are at their start values); the FMU holds each input over a \
+             communication step, so the value at a step's start applies.\n"
         ));
     }
     readme.push_str(&format!(
@@ -176,7 +198,9 @@ fn write<M: Model>(
          Tools: computed by the hydroservo packager (`cargo run --release -p fmu`) with the model's own \
          co-simulation code, the library the FMU's binary is built from; re-simulated from `../{model}.fmu` \
          with fmpy 0.3.32 (`simulate_fmu` with this input file and these options) and compared in \
-         `tests/python/test_compat.py`, on Linux x86-64.\n"
+         `tests/python/test_compat.py`, on Linux x86-64: every signal agrees within RelTol (1e-6) of its \
+         range (the two hosts reach the same communication points through different floating-point sums, \
+         so the integrator's steps differ in the last bits), and fmpy's cross-check validator accepts it.\n"
     ));
     put("README.md".into(), readme)?;
     Ok(d)

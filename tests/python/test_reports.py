@@ -22,15 +22,14 @@ import numpy as np
 import pytest
 
 from conftest import FMU_DIR, MA, REPO
+from recording_util import viewer_binary
 
-TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
-VIEWER = TARGET / "release" / "viewer"
 MODELS = ["ServoValve", "HydrostaticGuide"]
 
 
 def run_viewer(*args, check=True):
     env = {**os.environ, "HYDROSERVO_FMU_DIR": str(FMU_DIR)}
-    r = subprocess.run([str(VIEWER), *args], capture_output=True, text=True, env=env, timeout=600)
+    r = subprocess.run([str(viewer_binary()), *args], capture_output=True, text=True, env=env, timeout=600)
     if check:
         assert r.returncode == 0, r.stderr
     return r

@@ -434,20 +434,33 @@ fn z_ref_step(b: &mut Bench, page: &mut Page, lin: &Linear) -> Result<(), String
     inst.finish()?;
     let t: Vec<f64> = pts.iter().map(|p| p.0).collect();
     let theory = lin.z_step(amp, &t);
-    let m = charact::step_figures(&pts, 0.0, 0.0, 0.02).ok_or("z_ref step: no response")?;
     let th_pts: Vec<(f64, f64)> = t.iter().copied().zip(theory.iter().copied()).collect();
     let mt =
         charact::step_figures(&th_pts, 0.0, 0.0, 0.02).ok_or("z_ref step: no theory response")?;
     let dc = lin.k1 / (lin.c + lin.k1);
-    b.figure(
-        "zref_final",
-        "final h_table / z_ref",
-        m.final_value / amp,
-        "",
-    );
-    b.figure("zref_t90", "time to 90 %", m.t90 * 1e3, "ms");
-    b.figure("zref_overshoot", "overshoot", 100.0 * m.overshoot, "%");
-    b.figure("zref_settling", "2 % settling", m.settling * 1e3, "ms");
+    let last = pts.last().map_or(0.0, |p| p.1);
+    b.figure("zref_final", "final h_table / z_ref", last / amp, "");
+    let fmu_row = match charact::step_figures(&pts, 0.0, 0.0, 0.02) {
+        Some(m) => {
+            b.figure("zref_t90", "time to 90 %", m.t90 * 1e3, "ms");
+            b.figure("zref_overshoot", "overshoot", 100.0 * m.overshoot, "%");
+            b.figure("zref_settling", "2 % settling", m.settling * 1e3, "ms");
+            vec![
+                "FMU".into(),
+                format!("{:.4}", last / amp),
+                format!("{:.1} ms", m.t90 * 1e3),
+                format!("{:.1} %", 100.0 * m.overshoot),
+                format!("{:.0} ms", m.settling * 1e3),
+            ]
+        }
+        None => vec![
+            "FMU".into(),
+            format!("{:.4}", last / amp),
+            "no step response (the table does not follow z_ref: the loop is open)".into(),
+            "—".into(),
+            "—".into(),
+        ],
+    };
     let plot = Plot::new("table after a +2 µm z_ref step", "time [s]", "h_table [µm]")
         .with(Series::new(
             "FMU",
@@ -469,13 +482,7 @@ fn z_ref_step(b: &mut Bench, page: &mut Page, lin: &Linear) -> Result<(), String
             "2 % settling",
         ],
         &[
-            vec![
-                "FMU".into(),
-                format!("{:.4}", m.final_value / amp),
-                format!("{:.1} ms", m.t90 * 1e3),
-                format!("{:.1} %", 100.0 * m.overshoot),
-                format!("{:.0} ms", m.settling * 1e3),
-            ],
+            fmu_row,
             vec![
                 "linear model".into(),
                 format!("{dc:.4}"),
