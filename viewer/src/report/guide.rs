@@ -107,7 +107,90 @@ pub fn report(b: &mut Bench, page: &mut Page) -> Result<(), String> {
     z_ref_step(b, page, &lin)?;
     open_loop_bode(b, page, &lin)?;
     coefficients(b, page, &lin)?;
+    summary(b, page, &lin);
     Ok(())
+}
+
+fn summary(b: &Bench, page: &mut Page, lin: &Linear) {
+    let fig = |k: &str| b.figures.iter().find(|f| f.key == k).map(|f| f.value);
+    let row = |what: &str, k: &str, unit: &str, digits: usize, paper: &str| -> Vec<String> {
+        vec![
+            what.to_string(),
+            fig(k).map_or("—".into(), |v| format!("{v:.digits$} {unit}")),
+            paper.to_string(),
+        ]
+    };
+    let w = b.param("weight_mg").unwrap_or(f64::NAN);
+    let stiff = |k: &str| fig(k).map(|dh| 0.1 * w / dh.abs());
+    page.summary(
+        "Summary",
+        &[
+            "characteristic",
+            "model (this FMU)",
+            "paper / linear theory",
+        ],
+        &[
+            row(
+                "film change under +10 % load, closed loop",
+                "dH_closed_10",
+                "µm",
+                3,
+                "",
+            ),
+            row(
+                "film change under +10 % load, spool held",
+                "dH_held_10",
+                "µm",
+                2,
+                "",
+            ),
+            vec![
+                "static stiffness at +10 %, closed loop / spool held".into(),
+                format!(
+                    "{} / {} N/µm",
+                    stiff("dH_closed_10").map_or("—".into(), |k| format!("{k:.0}")),
+                    stiff("dH_held_10").map_or("—".into(), |k| format!("{k:.1}"))
+                ),
+                String::new(),
+            ],
+            row(
+                "stiffening ratio at +10 % load",
+                "stiffening_10",
+                "",
+                1,
+                &format!("1 + K1/C = {:.1} (linear)", 1.0 + lin.k1 / lin.c),
+            ),
+            row(
+                "stiffening ratio at +100 % load",
+                "stiffening_100",
+                "",
+                1,
+                "falls with load (nonlinear)",
+            ),
+            row(
+                "guide-error transmissibility |h/w| at 0.5 Hz, closed loop",
+                "transmissibility_closed_0p5hz",
+                "",
+                3,
+                "the table follows the standard surface, not the guide",
+            ),
+            row("z_ref step: overshoot", "zref_overshoot", "%", 1, ""),
+            row(
+                "z_ref step: final / step",
+                "zref_final",
+                "",
+                4,
+                &format!("K1/(C + K1) = {:.4}", lin.k1 / (lin.c + lin.k1)),
+            ),
+            row(
+                "open-loop G1, G2: largest gain deviation from the paper's transfer functions",
+                "bode_worst_db",
+                "dB",
+                2,
+                "0",
+            ),
+        ],
+    );
 }
 
 /// The settled film change for a load `f` applied at 0.2 s (1.5 s held).

@@ -35,6 +35,8 @@ th{background:#eef3fb}td.n{text-align:right;font-variant-numeric:tabular-nums}\
 /// The HTML body being written, and the plots' data files.
 pub struct Page {
     title: String,
+    /// the summary shown first, under the header
+    top: String,
     body: String,
     /// `<dir>/<name>/`: where the CSV files go
     csv_dir: PathBuf,
@@ -45,6 +47,7 @@ impl Page {
     pub fn new(title: &str, csv_dir: &Path) -> Page {
         Page {
             title: title.into(),
+            top: String::new(),
             body: String::new(),
             csv_dir: csv_dir.to_path_buf(),
             csv_files: Vec::new(),
@@ -75,6 +78,14 @@ impl Page {
         self.body.push('\n');
     }
 
+    /// A summary table shown first, under the header (`title` as its heading).
+    pub fn summary(&mut self, title: &str, head: &[&str], rows: &[Vec<String>]) {
+        let body = std::mem::take(&mut self.body);
+        self.h2(title);
+        self.table(head, rows);
+        self.top.push_str(&std::mem::replace(&mut self.body, body));
+    }
+
     /// A table; cells that parse as numbers are right-aligned.
     pub fn table(&mut self, head: &[&str], rows: &[Vec<String>]) {
         self.body.push_str("<table><tr>");
@@ -84,11 +95,15 @@ impl Page {
         self.body.push_str("</tr>\n");
         for r in rows {
             self.body.push_str("<tr>");
-            for c in r {
-                let num = c
-                    .split_whitespace()
-                    .next()
-                    .is_some_and(|w| w.trim_start_matches(['±', '+', '−']).parse::<f64>().is_ok());
+            for (k, c) in r.iter().enumerate() {
+                // a number with its unit (not the first column, not a sentence)
+                let num = k > 0
+                    && c.split_whitespace().count() <= 4
+                    && c.split_whitespace().next().is_some_and(|w| {
+                        w.trim_start_matches(['±', '+', '−', '-'])
+                            .parse::<f64>()
+                            .is_ok()
+                    });
                 let _ = write!(
                     self.body,
                     "<td{}>{}</td>",
@@ -142,8 +157,9 @@ impl Page {
         format!(
             "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\"><head>\
              <meta charset=\"utf-8\"/><title>{t}</title><style>{STYLE}</style></head>\n<body>\n\
-             <h1>{t}</h1>\n{header}{body}</body></html>\n",
+             <h1>{t}</h1>\n{header}{top}{body}</body></html>\n",
             t = esc(&self.title),
+            top = self.top,
             body = self.body
         )
     }

@@ -356,7 +356,13 @@ fn paper_table(b: &mut Bench, page: &mut Page, d: &Dyn) -> Result<(), String> {
         g[k] / g_static,
         "",
     );
-    let fn_lin = b.param("lin_flapper_fn").ok();
+    // a calculated parameter: read from an initialised instance
+    let fn_lin = {
+        let mut inst = b.start("linearisation", &p, 1.0, false)?;
+        let f = inst.get("lin_flapper_fn").ok();
+        inst.finish()?;
+        f
+    };
     // hysteresis loop of the torque motor
     let mut inst = b.start("hysteresis", &p, 3.0, true)?;
     let h = 1e-3;
@@ -460,7 +466,77 @@ fn paper_table(b: &mut Bench, page: &mut Page, d: &Dyn) -> Result<(), String> {
             ok((q_fs / L_MIN - 10.0).abs() <= 1.0).into(),
         ],
     ];
-    page.table(&["characteristic", "paper", "model (this FMU)", ""], &rows);
+    page.summary(
+        "Summary: the paper's figures and the model's",
+        &[
+            "characteristic",
+            "paper (Oshima & Kanai 1958)",
+            "model (this FMU)",
+            "",
+        ],
+        &rows,
+    );
+    let iso = |k: &str, what: &str, unit: &str, digits: usize| -> Vec<String> {
+        vec![
+            what.to_string(),
+            fig(k).map_or("—".into(), |v| format!("{v:.digits$} {unit}")),
+        ]
+    };
+    page.summary(
+        "Summary: data sheet (ISO 10770-1 style, 70 bar)",
+        &["characteristic", "value"],
+        &[
+            iso(
+                "rated_flow",
+                "rated flow (20 mA, 70 bar valve drop)",
+                "L/min",
+                2,
+            ),
+            iso(
+                "flow_gain_dither",
+                "normal flow gain (with dither)",
+                "L/min/mA",
+                3,
+            ),
+            iso(
+                "linearity_dither",
+                "linearity (with dither)",
+                "% of rated current",
+                2,
+            ),
+            iso("symmetry_dither", "symmetry (with dither)", "%", 2),
+            iso(
+                "hysteresis_plain",
+                "flow hysteresis without / with dither",
+                "% (without)",
+                1,
+            ),
+            iso("hysteresis_dither", "", "% (with)", 2),
+            iso(
+                "threshold_plain",
+                "threshold without / with dither",
+                "% (without)",
+                1,
+            ),
+            iso("threshold_dither", "", "% (with)", 2),
+            iso(
+                "pressure_gain",
+                "pressure gain at null (with dither)",
+                "% p_S per % rated current",
+                1,
+            ),
+            iso(
+                "leakage_peak",
+                "peak internal leakage (ports blocked)",
+                "L/min",
+                3,
+            ),
+            iso("f_minus3db_90", "−3 dB frequency (±90 %)", "Hz", 0),
+            iso("f_minus90deg_90", "−90° frequency (±90 %)", "Hz", 0),
+            iso("t90_p100", "step to 100 %: time to 90 %", "ms", 2),
+        ],
+    );
+    page.p("The table of the paper's figures and the data sheet are at the top of this report.");
     let flap_plot = Plot::new(
         "flapper x/i near resonance (3 mA)",
         "frequency [Hz]",
