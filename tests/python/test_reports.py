@@ -99,6 +99,25 @@ def test_valve_report_agrees_with_the_physics_tests(reports, servo_md, servo_unz
     q_lin = 1.5 / 20 * 0.5 * (flow(20 * MA, True) - flow(-20 * MA, True))
     assert s["flow_1p5mA_plain"] == pytest.approx(flow(1.5 * MA, False) / q_lin, abs=2e-3)
     assert s["flow_1p5mA_dither"] == pytest.approx(flow(1.5 * MA, True) / q_lin, rel=2e-3)
+    # Fig. 9: the physics test's loop (slow ±20 mA triangle, 2 s period, 1 ms steps, the
+    # widest gap between the branches over the middle half of the travel)
+    h, period = 1e-3, 2.0
+    tm = (np.arange(2500) + 0.5) * h
+    ph = (tm / period) % 1.0
+    i = 20 * MA * np.where(ph < 0.25, 4 * ph, np.where(ph < 0.75, 2 - 4 * ph, 4 * ph - 4))
+    with Servo(servo_md, servo_unzipped, servo_vr, start=start, outputs=("x_flapper",)) as v:
+        _, o = v.run(i, h)
+    sel = tm > period / 4
+    ii, xx = i[sel], o[sel, 0]
+    di = np.gradient(ii)
+    levels = np.linspace(-0.5, 0.5, 41) * np.max(np.abs(xx))
+
+    def current_at(mask):
+        order = np.argsort(xx[mask])
+        return np.interp(levels, xx[mask][order], ii[mask][order])
+
+    width = 100 * np.max(current_at(di > 0) - current_at(di < 0)) / (20 * MA)
+    assert s["flapper_hysteresis"] == pytest.approx(width, rel=0.02)
     # the paper's figures (the physics tests' bounds)
     assert 3.0 <= s["flapper_hysteresis"] <= 7.0
     assert 360.0 <= s["flapper_peak"] <= 440.0
@@ -154,8 +173,11 @@ def test_report_renders_in_headless_chromium(reports, tmp_path):
 
 
 def test_set_changes_the_design_and_bad_arguments_are_refused(tmp_path):
-    r = run_viewer("report", "guide", "--out", str(tmp_path), "--set", "closed_loop=false", check=False)
+    """`all --fmu X.fmu` reports X's model only; --set applies to every test of it."""
+    r = run_viewer("report", "all", "--fmu", str(FMU_DIR / "HydrostaticGuide.fmu"), "--out", str(tmp_path),
+                   "--set", "closed_loop=false", check=False)
     assert r.returncode == 0, r.stderr
+    assert not (tmp_path / "ServoValve-report.html").exists()
     s = summary(tmp_path, "HydrostaticGuide")
     # with the loop open "closed loop" is the held spool: no stiffening
     assert s["stiffening_10"] == pytest.approx(1.0, abs=0.05)
