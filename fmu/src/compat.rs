@@ -178,10 +178,10 @@ fn write<M: Model>(
         "# {model}: reference result (FMI 2.0 co-simulation)\n\n{}\n\n",
         e.what
     );
-    let _ = write!(
+    let _ = writeln!(
         readme,
         "- `{model}_ref.csv`: time and {} outputs at every communication point ({} s steps, 0 to {} s); \
-         `{model}_ref.opt`: the experiment (relative tolerance {REL_TOL}, given to fmi2SetupExperiment).\n",
+         `{model}_ref.opt`: the experiment (relative tolerance {REL_TOL}, given to fmi2SetupExperiment).",
         e.outputs.len(),
         e.step,
         e.stop

@@ -205,10 +205,11 @@ fn solve3(mut m: [[f64; 3]; 3], mut r: [f64; 3]) -> Option<[f64; 3]> {
         }
         m.swap(c, p);
         r.swap(c, p);
+        let pivot = m[c];
         for row in c + 1..3 {
-            let f = m[row][c] / m[c][c];
-            for j in c..3 {
-                m[row][j] -= f * m[c][j];
+            let f = m[row][c] / pivot[c];
+            for (a, b) in m[row][c..].iter_mut().zip(&pivot[c..]) {
+                *a -= f * b;
             }
             r[row] -= f * r[c];
         }

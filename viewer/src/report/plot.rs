@@ -4,6 +4,9 @@
 use plotters::coord::ranged1d::{AsRangedCoord, Ranged, ValueFormatter};
 use plotters::prelude::*;
 
+/// An axis range (from, to).
+type Span = (f64, f64);
+
 /// How a series is drawn.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Style {
@@ -83,7 +86,7 @@ impl Plot {
     }
 
     /// The data range over every finite point (x > 0 on a log axis), padded.
-    fn ranges(&self) -> Result<((f64, f64), (f64, f64)), String> {
+    fn ranges(&self) -> Result<(Span, Span), String> {
         let pts = || {
             self.series
                 .iter()
