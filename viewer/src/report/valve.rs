@@ -116,6 +116,49 @@ fn rated_flow(b: &mut Bench, page: &mut Page) -> Result<Rated, String> {
     Ok(Rated { q_rated })
 }
 
+/// A no-load run of a current profile: supply, dither, how long, from when
+/// its averages count, recorded or not.
+struct Profile {
+    ps: f64,
+    dither: bool,
+    duration: f64,
+    t_from: f64,
+    record: bool,
+}
+
+/// The current `i(t)` (sampled at each step's middle) of `run`: (mean
+/// current, mean Q_A) per dither period (20 steps) after `run.t_from`.
+fn dither_period_means(
+    b: &mut Bench,
+    tag: &str,
+    run: Profile,
+    i: impl Fn(f64) -> f64,
+) -> Result<Vec<(f64, f64)>, String> {
+    let f_d = b.param("dither_frequency")?;
+    let (h, per) = (0.05 / f_d, 20);
+    let n = (run.duration / h).round() as usize;
+    let mut p = ports(run.ps, 0.0);
+    p.push(dither(run.dither));
+    let mut inst = b.start(tag, &p, n as f64 * h + 1.0, run.record)?;
+    let mut pts = Vec::with_capacity(n / per);
+    let (mut si, mut sq) = (0.0, 0.0);
+    for k in 0..n {
+        let ik = i((k as f64 + 0.5) * h);
+        inst.set("i_diff", ik)?;
+        inst.step(h)?;
+        si += ik;
+        sq += inst.get("Q_A")?;
+        if (k + 1) % per == 0 {
+            if (k + 1) as f64 * h > run.t_from {
+                pts.push((si / per as f64, sq / per as f64));
+            }
+            (si, sq) = (0.0, 0.0);
+        }
+    }
+    inst.finish()?;
+    Ok(pts)
+}
+
 /// A slow triangle 0 → +I → −I → +I (each full-scale ramp `ramp` s) at
 /// supply `ps`, no load; (mean current, mean Q_A) per dither period after
 /// the first ramp (the input's cycle from +I).
@@ -127,40 +170,25 @@ fn triangle(
     ramp: f64,
     record: bool,
 ) -> Result<Vec<(f64, f64)>, String> {
-    let amp = I_RATED;
-    let f_d = b.param("dither_frequency")?;
-    let (h, per) = (0.5 / f_d / 10.0, 20); // 20 steps per dither period
-    let n = (5.0 * ramp / h).round() as usize;
-    let mut p = ports(ps, 0.0);
-    p.push(dither(dither_on));
-    let mut inst = b.start(tag, &p, n as f64 * h + 1.0, record)?;
-    let tri = |t: f64| {
+    let tri = move |t: f64| {
         let u = t / ramp;
-        if u < 1.0 {
-            u
-        } else if u < 3.0 {
-            2.0 - u
-        } else {
-            u - 4.0
-        }
-    };
-    let mut pts = Vec::with_capacity(n / per);
-    let (mut si, mut sq) = (0.0, 0.0);
-    for k in 0..n {
-        let i = amp * tri((k as f64 + 0.5) * h);
-        inst.set("i_diff", i)?;
-        inst.step(h)?;
-        si += i;
-        sq += inst.get("Q_A")?;
-        if (k + 1) % per == 0 {
-            if (k + 1) as f64 * h > ramp {
-                pts.push((si / per as f64, sq / per as f64));
+        I_RATED
+            * if u < 1.0 {
+                u
+            } else if u < 3.0 {
+                2.0 - u
+            } else {
+                u - 4.0
             }
-            (si, sq) = (0.0, 0.0);
-        }
-    }
-    inst.finish()?;
-    Ok(pts)
+    };
+    let run = Profile {
+        ps,
+        dither: dither_on,
+        duration: 5.0 * ramp,
+        t_from: ramp,
+        record,
+    };
+    dither_period_means(b, tag, run, tri)
 }
 
 /// The figures of one no-load flow curve (currents in A, flows in m³/s).
@@ -354,7 +382,6 @@ fn threshold(b: &mut Bench, page: &mut Page, r: &Rated) -> Result<(), String> {
          current change after the reversal before the flow has changed by 0.05 % of rated flow \
          (what a linear valve of the same gain needs is ≈ 0.01 mA, the resolution).",
     );
-    let f_d = b.param("dither_frequency")?;
     let mut rows = Vec::new();
     let mut plot = Plot::new(
         "after the reversal at +5 mA",
@@ -365,33 +392,21 @@ fn threshold(b: &mut Bench, page: &mut Page, r: &Rated) -> Result<(), String> {
         (false, "without dither", "plain"),
         (true, "with dither", "dither"),
     ] {
-        let (h, per) = (0.05 / f_d, 20);
-        let mut p = ports(DP_RATED, 0.0);
-        p.push(dither(dith));
-        let mut inst = b.start(&format!("threshold_{key}"), &p, 7.0, false)?;
         let (t_up, t_down) = (1.0, 5.0);
-        let n = ((t_up + t_down) / h).round() as usize;
-        let mut after = Vec::new();
-        let (mut si, mut sq) = (0.0, 0.0);
-        for k in 0..n {
-            let t = (k as f64 + 0.5) * h;
-            let i = if t < t_up {
+        let run = Profile {
+            ps: DP_RATED,
+            dither: dith,
+            duration: t_up + t_down,
+            t_from: t_up,
+            record: false,
+        };
+        let after = dither_period_means(b, &format!("threshold_{key}"), run, |t| {
+            if t < t_up {
                 5.0 * MA * t / t_up
             } else {
                 5.0 * MA - 1.0 * MA * (t - t_up)
-            };
-            inst.set("i_diff", i)?;
-            inst.step(h)?;
-            si += i;
-            sq += inst.get("Q_A")?;
-            if (k + 1) % per == 0 {
-                if (k + 1) as f64 * h > t_up {
-                    after.push((si / per as f64, sq / per as f64));
-                }
-                (si, sq) = (0.0, 0.0);
             }
-        }
-        inst.finish()?;
+        })?;
         let (i0, q0) = after.first().copied().ok_or("threshold: no samples")?;
         let th = charact::threshold(&after, 0.0005 * r.q_rated);
         plot = plot.with(Series::new(
