@@ -188,6 +188,7 @@ def test_set_changes_the_design_and_bad_arguments_are_refused(tmp_path):
         (["report", "valve", "--set", "i_coercive=1kg"], ["i_coercive", "mA"]),
         (["report", "valve", "--fmu", str(tmp_path / "missing.fmu")], ["missing.fmu"]),
         (["report", "pump"], ["unknown report", "valve|guide|all"]),
+        (["report", "valve", "--fmu", str(FMU_DIR / "HydrostaticGuide.fmu")], ["HydrostaticGuide", "ServoValve"]),
     ]:
         r = run_viewer(*args, "--out", str(tmp_path / "x"), check=False)
         assert r.returncode != 0

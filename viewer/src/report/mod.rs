@@ -103,6 +103,14 @@ fn run(args: &[String]) -> Result<Vec<String>, String> {
                 REPORTS.iter().map(|r| r.1).collect::<Vec<_>>().join(", ")
             ));
         }
+        if !o.which.contains(&model.as_str()) {
+            return Err(format!(
+                "{}: is a {model} FMU; `report {}` measures {}",
+                path.display(),
+                args[0],
+                o.which.join(", ")
+            ));
+        }
         given.push((model, path.clone()));
     }
     if given.is_empty() {
@@ -116,7 +124,7 @@ fn run(args: &[String]) -> Result<Vec<String>, String> {
             .find(|(m, _)| m == model)
             .map(|(_, p)| p.clone())
             .unwrap_or_else(|| fmu_dir().join(format!("{model}.fmu")));
-        if !given.is_empty() && !given.iter().any(|(m, _)| m == model) && o.which.len() > 1 {
+        if !given.is_empty() && !given.iter().any(|(m, _)| m == model) {
             continue; // `all --fmu X.fmu`: the report of X's model only
         }
         let fmu = Fmu::load_path(&path, model)?;
