@@ -205,3 +205,24 @@ fn parabola_peak_is_the_vertex() {
     let p = parabola_peak([380.0, 400.0, 440.0], [y(380.0), y(400.0), y(440.0)]);
     assert!((p - 412.0).abs() < 1e-9, "{p}");
 }
+
+#[test]
+fn flow_curve_figures_of_a_synthetic_valve() {
+    use super::valve::{flow_curve, I_RATED, MA};
+    // a valve of gain 0.5 (flow units per mA), null bias +0.3 mA and a play
+    // band 1 mA wide, cycled 0 → +20 → −20 → +20 mA
+    let (k, bias, w) = (0.5 / MA, 0.3 * MA, 1.0 * MA);
+    let pts: Vec<(f64, f64)> = cycle(|x, up| {
+        let i = x * I_RATED;
+        k * (i - bias - if up { w / 2.0 } else { -w / 2.0 })
+    })
+    .into_iter()
+    .map(|(x, q)| (x * I_RATED, q))
+    .collect();
+    let c = flow_curve(&pts, k * I_RATED).unwrap();
+    assert!((c.gain / k - 1.0).abs() < 1e-9, "{}", c.gain);
+    assert!((c.null_bias - bias).abs() < 1e-9, "{}", c.null_bias);
+    assert!((c.hysteresis - w).abs() < 1e-9, "{}", c.hysteresis);
+    assert!(c.dead_band.abs() < 1e-9 && c.linearity < 1e-9 && c.symmetry < 1e-9);
+    assert!((c.gain_null.unwrap() / k - 1.0).abs() < 1e-9);
+}
