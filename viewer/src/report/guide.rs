@@ -668,16 +668,22 @@ fn coefficients(b: &mut Bench, page: &mut Page, lin: &Linear) -> Result<(), Stri
         }
     }
     page.table(
-        &["coefficient", "value (SI, through FMI)"],
         &[
-            vec!["K1 (detector gain, G1)".into(), format!("{:.4}", lin.k1)],
+            "coefficient",
+            "value through FMI (lin_*: the paper's normalised form, in the declared units)",
+        ],
+        &[
             vec![
-                "T1 (detector time constant)".into(),
+                "K1 (detector gain, G1; lin_K1)".into(),
+                format!("{:.4}", lin.k1),
+            ],
+            vec![
+                "T1 (detector time constant; lin_T1)".into(),
                 format!("{:.5} s", lin.t1),
             ],
-            vec!["A (G2: s²)".into(), format!("{:.4e}", lin.a)],
-            vec!["B (G2: s)".into(), format!("{:.4e}", lin.b)],
-            vec!["C (G2: 1)".into(), format!("{:.4e}", lin.c)],
+            vec!["A (G2: s²; lin_A)".into(), format!("{:.4e} s²", lin.a)],
+            vec!["B (G2: s; lin_B)".into(), format!("{:.4e} s", lin.b)],
+            vec!["C (G2: 1; lin_C)".into(), format!("{:.4e}", lin.c)],
             vec![
                 "1 + K1/C (static stiffening)".into(),
                 format!("{:.2}", 1.0 + lin.k1 / lin.c),

@@ -203,7 +203,7 @@ fn step_response(b: &mut Bench, page: &mut Page) -> Result<(), String> {
          into ±5 % of the change.",
     );
     let mut plot = Plot::new(
-        "spool position after a current step",
+        "spool position after a current step (first 15 ms)",
         "time after the step [ms]",
         "y_spool / final value",
     );
@@ -233,7 +233,8 @@ fn step_response(b: &mut Bench, page: &mut Page) -> Result<(), String> {
         plot = plot.with(Series::new(
             format!("{:+.0} %", frac * 100.0),
             pts.iter()
-                .filter(|p| p.0 >= t_step)
+                // the first 15 ms: the rise (the run goes on to settle)
+                .filter(|p| p.0 >= t_step && p.0 <= t_step + 0.015)
                 .map(|(t, y)| ((t - t_step) * 1e3, y / s.final_value))
                 .collect(),
             Style::Line,
