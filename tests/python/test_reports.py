@@ -97,8 +97,9 @@ def test_valve_report_agrees_with_the_physics_tests(reports, servo_md, servo_unz
         return whole_period_mean(t, o[:, 0], 100.0, 0.5)
 
     q_lin = 1.5 / 20 * 0.5 * (flow(20 * MA, True) - flow(-20 * MA, True))
-    assert s["flow_1p5mA_plain"] == pytest.approx(flow(1.5 * MA, False) / q_lin, abs=2e-3)
-    assert s["flow_1p5mA_dither"] == pytest.approx(flow(1.5 * MA, True) / q_lin, rel=2e-3)
+    # the same steps through the same binary: the same numbers (to rounding)
+    assert s["flow_1p5mA_plain"] == pytest.approx(flow(1.5 * MA, False) / q_lin, rel=1e-9)
+    assert s["flow_1p5mA_dither"] == pytest.approx(flow(1.5 * MA, True) / q_lin, rel=1e-9)
     # Fig. 9: the physics test's loop (slow ±20 mA triangle, 2 s period, 1 ms steps, the
     # widest gap between the branches over the middle half of the travel)
     h, period = 1e-3, 2.0
@@ -117,7 +118,9 @@ def test_valve_report_agrees_with_the_physics_tests(reports, servo_md, servo_unz
         return np.interp(levels, xx[mask][order], ii[mask][order])
 
     width = 100 * np.max(current_at(di > 0) - current_at(di < 0)) / (20 * MA)
-    assert s["flapper_hysteresis"] == pytest.approx(width, rel=0.02)
+    # (the report reads each branch at its first crossing of a level, numpy interpolates
+    # the branch sorted by x: the same for monotone branches)
+    assert s["flapper_hysteresis"] == pytest.approx(width, rel=1e-6), (s["flapper_hysteresis"], width)
     # the paper's figures (the physics tests' bounds)
     assert 3.0 <= s["flapper_hysteresis"] <= 7.0
     assert 360.0 <= s["flapper_peak"] <= 440.0
@@ -180,7 +183,7 @@ def test_set_changes_the_design_and_bad_arguments_are_refused(tmp_path):
     assert not (tmp_path / "ServoValve-report.html").exists()
     s = summary(tmp_path, "HydrostaticGuide")
     # with the loop open "closed loop" is the held spool: no stiffening
-    assert s["stiffening_10"] == pytest.approx(1.0, abs=0.05)
+    assert s["stiffening_10"] == pytest.approx(1.0, abs=1e-9)
     html = (tmp_path / "HydrostaticGuide-report.html").read_text()
     assert "closed_loop = false" in html
     for args, words in [

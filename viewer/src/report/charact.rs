@@ -155,14 +155,15 @@ pub fn symmetry_error(k_pos: f64, k_neg: f64) -> f64 {
     (k_pos - k_neg).abs() / k_pos.abs().max(k_neg.abs())
 }
 
-/// Dead band: the distance in x between the zero crossings of the straight
-/// lines fitted to the curve's positive part (x in `[a, b]`) and negative
-/// part (x in `[−b, −a]`), 0 < a < b. A valve without a dead band gives 0;
-/// a dead zone of ±d between linear parts gives 2d.
-pub fn dead_band(curve: &[(f64, f64)], a: f64, b: f64) -> Option<f64> {
-    let pos = fit_line(&within(curve, a, b))?;
-    let neg = fit_line(&within(curve, -b, -a))?;
-    Some(pos.x_intercept() - neg.x_intercept())
+/// Dead band and null bias: the straight lines fitted to the curve's
+/// positive part (x in `[a, b]`) and negative part (x in `[−b, −a]`),
+/// 0 < a < b; (the distance between their zero crossings, the middle of
+/// the two). A valve without a dead band gives width 0; a dead zone of ±d
+/// between linear parts gives 2d; a curve shifted by x0 has its middle at x0.
+pub fn dead_band(curve: &[(f64, f64)], a: f64, b: f64) -> Option<(f64, f64)> {
+    let pos = fit_line(&within(curve, a, b))?.x_intercept();
+    let neg = fit_line(&within(curve, -b, -a))?.x_intercept();
+    Some((pos - neg, 0.5 * (pos + neg)))
 }
 
 /// Threshold: after a reversal of the input at sample 0 of `after` (time

@@ -103,13 +103,18 @@ fn dead_band_of_a_dead_zone_is_its_width_and_zero_without() {
         .into_iter()
         .map(|x| (x, zone(x)))
         .collect();
-    let db = dead_band(&curve, 0.25, 1.0).unwrap();
-    assert!((db - 2.0 * d).abs() < 1e-9, "{db}");
+    let (db, mid) = dead_band(&curve, 0.25, 1.0).unwrap();
+    assert!(
+        (db - 2.0 * d).abs() < 1e-9 && mid.abs() < 1e-9,
+        "{db} {mid}"
+    );
+    // a linear valve shifted by 0.07: no dead band, the middle at the shift
     let plain: Vec<(f64, f64)> = lin(-1.0, 1.0, 401)
         .into_iter()
-        .map(|x| (x, 3.0 * x))
+        .map(|x| (x, 3.0 * (x - 0.07)))
         .collect();
-    assert!(dead_band(&plain, 0.25, 1.0).unwrap().abs() < 1e-12);
+    let (db, mid) = dead_band(&plain, 0.25, 1.0).unwrap();
+    assert!(db.abs() < 1e-12 && (mid - 0.07).abs() < 1e-12, "{db} {mid}");
 }
 
 #[test]

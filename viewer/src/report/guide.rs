@@ -4,9 +4,10 @@
 //! the coefficient table.
 
 use super::bench::Bench;
-use super::charact::{self, frequency_at, sine_fit};
+use super::charact::{self, frequency_at};
 use super::page::Page;
 use super::plot::{Plot, Series, Style};
+use super::sine::{sine_response, SineTest};
 use crate::host::Param;
 use crate::measure::C;
 use std::f64::consts::PI;
@@ -306,47 +307,15 @@ fn static_stiffness(b: &mut Bench, page: &mut Page, lin: &Linear) -> Result<(), 
     Ok(())
 }
 
-/// The fundamentals of `outputs` for `input` = amp·sin(2πft) (sampled at
-/// each step's middle, ≤ 1 ms steps, ≥ 40 per period), after ≥ 2 periods
-/// (≥ 1 s) to settle, over ≥ 3 periods (≥ 0.5 s): each as a complex ratio
-/// to the input.
-fn guide_sine(
-    b: &mut Bench,
-    params: &[(&str, Param)],
-    input: &str,
-    outputs: &[&str],
-    amp: f64,
-    f: f64,
-) -> Result<Vec<C>, String> {
-    let ppp = 40usize.max((1.0 / (f * 1e-3)).ceil() as usize);
-    let h = 1.0 / (f * ppp as f64);
-    let n1 = ((1.0 * f).max(2.0).ceil() as usize) * ppp;
-    let n2 = ((0.5 * f).max(3.0).ceil() as usize) * ppp;
-    let mut inst = b.start("sine", params, (n1 + n2) as f64 * h + 1.0, false)?;
-    let w = 2.0 * PI * f;
-    let mut t = Vec::with_capacity(n2);
-    let mut x = vec![Vec::with_capacity(n2); outputs.len()];
-    for k in 0..n1 + n2 {
-        inst.set(input, amp * (w * (k as f64 + 0.5) * h).sin())?;
-        inst.step(h)?;
-        if k >= n1 {
-            t.push((k + 1) as f64 * h);
-            for (xo, o) in x.iter_mut().zip(outputs) {
-                xo.push(inst.get(o)?);
-            }
-        }
-    }
-    inst.finish()?;
-    // the held samples' fundamental is sinc(f·h) of the sine's
-    let sinc = (PI * f * h).sin() / (PI * f * h);
-    x.iter()
-        .map(|xo| {
-            let (a, ph, _) = sine_fit(&t, xo, f).ok_or("sine fit failed")?;
-            let r = a / (amp * sinc);
-            Ok(C::new(r * ph.cos(), r * ph.sin()))
-        })
-        .collect()
-}
+/// The guide's sine tests: ≤ 1 ms steps, ≥ 2 periods (≥ 1 s) to settle,
+/// ≥ 3 periods (≥ 0.5 s) measured.
+const GUIDE_SINE: SineTest = SineTest {
+    h_max: 1e-3,
+    t_settle: 1.0,
+    n_settle: 2.0,
+    t_meas: 0.5,
+    n_meas: 3.0,
+};
 
 const FREQS: [f64; 11] = [0.2, 0.5, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 15.0, 30.0, 60.0];
 
@@ -368,9 +337,25 @@ fn compliance(b: &mut Bench, page: &mut Page, lin: &Linear) -> Result<(), String
     for closed in [true, false] {
         let (mut c, mut t) = (Vec::new(), Vec::new());
         for f in FREQS {
-            let r = guide_sine(b, &[held(closed)], "F_ext", &["H_film"], 0.05 * w, f)?;
+            let r = sine_response(
+                b,
+                &[held(closed)],
+                "F_ext",
+                &["H_film"],
+                0.05 * w,
+                f,
+                GUIDE_SINE,
+            )?;
             c.push((f, r[0].abs() / UM));
-            let r = guide_sine(b, &[held(closed)], "w_guide", &["h_table"], 2.0 * UM, f)?;
+            let r = sine_response(
+                b,
+                &[held(closed)],
+                "w_guide",
+                &["h_table"],
+                2.0 * UM,
+                f,
+                GUIDE_SINE,
+            )?;
             t.push((f, r[0].abs()));
         }
         comp.push(c);
@@ -589,7 +574,15 @@ fn open_loop_bode(b: &mut Bench, page: &mut Page, lin: &Linear) -> Result<(), St
     let open = [held(false)];
     let (mut g1, mut g2) = (Vec::new(), Vec::new());
     for f in fs {
-        let r = guide_sine(b, &open, "x_cam", &["y_spool", "h_table"], 0.3e-6, f)?;
+        let r = sine_response(
+            b,
+            &open,
+            "x_cam",
+            &["y_spool", "h_table"],
+            0.3e-6,
+            f,
+            GUIDE_SINE,
+        )?;
         g1.push((f, r[0]));
         g2.push((f, r[1].div(r[0])));
     }

@@ -14,6 +14,7 @@ mod charact_tests;
 mod guide;
 mod page;
 mod plot;
+mod sine;
 mod valve;
 mod valve_dynamic;
 
@@ -92,10 +93,11 @@ fn run(args: &[String]) -> Result<Vec<String>, String> {
     let o = options(args)?;
     std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
     // every --fmu names its model in its modelDescription.xml
-    let mut given = Vec::new();
+    let mut given: Vec<(PathBuf, Fmu)> = Vec::new();
     for path in &o.fmus {
-        let fmu = Fmu::load_path(path, "")?;
+        let mut fmu = Fmu::load_path(path, "FMU")?;
         let model = fmu.md.model_name.clone();
+        fmu.model = model.clone();
         if !REPORTS.iter().any(|r| r.1 == model) {
             return Err(format!(
                 "{}: model '{model}' has no report (reports: {})",
@@ -111,23 +113,31 @@ fn run(args: &[String]) -> Result<Vec<String>, String> {
                 o.which.join(", ")
             ));
         }
-        given.push((model, path.clone()));
+        if given.iter().any(|(_, f)| f.model == model) {
+            return Err(format!(
+                "{}: a second {model} FMU; give one --fmu per model",
+                path.display()
+            ));
+        }
+        given.push((path.clone(), fmu));
     }
-    if given.is_empty() {
+    let any_given = !given.is_empty();
+    if !any_given {
         crate::host::ensure_fmus()?;
     }
     let mut lines = Vec::new();
     let mut used_sets = vec![false; o.sets.len()];
     for model in &o.which {
-        let path = given
-            .iter()
-            .find(|(m, _)| m == model)
-            .map(|(_, p)| p.clone())
-            .unwrap_or_else(|| fmu_dir().join(format!("{model}.fmu")));
-        if !given.is_empty() && !given.iter().any(|(m, _)| m == model) {
-            continue; // `all --fmu X.fmu`: the report of X's model only
-        }
-        let fmu = Fmu::load_path(&path, model)?;
+        let (path, fmu) = match given.iter().position(|(_, f)| f.model == *model) {
+            Some(k) => given.swap_remove(k),
+            // `all --fmu X.fmu`: the report of X's model only
+            None if any_given => continue,
+            None => {
+                let path = fmu_dir().join(format!("{model}.fmu"));
+                let fmu = Fmu::load_path(&path, model)?;
+                (path, fmu)
+            }
+        };
         let mut sets = Vec::new();
         for (k, s) in o.sets.iter().enumerate() {
             if let Some(p) = parse_set(&fmu, s)? {

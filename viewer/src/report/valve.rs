@@ -31,7 +31,7 @@ pub fn ports(ps: f64, pl: f64) -> Vec<(&'static str, Param)> {
     ]
 }
 
-fn dither(on: bool) -> (&'static str, Param) {
+pub fn dither(on: bool) -> (&'static str, Param) {
     (
         "dither_amplitude",
         Param::Real(if on { DITHER } else { 0.0 }),
@@ -39,7 +39,7 @@ fn dither(on: bool) -> (&'static str, Param) {
 }
 
 /// Mean of `what` over `n` steps of `h` at constant inputs.
-fn hold_mean(inst: &mut Instance, what: &str, n: usize, h: f64) -> Result<f64, String> {
+pub fn hold_mean(inst: &mut Instance, what: &str, n: usize, h: f64) -> Result<f64, String> {
     let mut s = 0.0;
     for _ in 0..n {
         inst.step(h)?;
@@ -209,14 +209,7 @@ pub fn flow_curve(pts: &[(f64, f64)], q_rated: f64) -> Result<FlowCurve, String>
     let line = fit_line(&mean).ok_or("flow curve: too few points")?;
     let pos = fit_line(&within(&mean, 0.0, I_RATED)).ok_or("flow curve: no positive half")?;
     let neg = fit_line(&within(&mean, -I_RATED, 0.0)).ok_or("flow curve: no negative half")?;
-    let outer = |lo: f64, hi: f64| {
-        let p = fit_line(&within(&mean, lo * I_RATED, hi * I_RATED))?;
-        let n = fit_line(&within(&mean, -hi * I_RATED, -lo * I_RATED))?;
-        Some((p, n))
-    };
-    let (lp, ln) = outer(0.25, 0.75).ok_or("flow curve: no outer range")?;
-    let null_bias = 0.5 * (lp.x_intercept() + ln.x_intercept());
-    let dead_band = charact::dead_band(&mean, 0.25 * I_RATED, 0.75 * I_RATED)
+    let (dead_band, null_bias) = charact::dead_band(&mean, 0.25 * I_RATED, 0.75 * I_RATED)
         .ok_or("flow curve: no outer range")?;
     let gain_null = fit_line(&within(
         &mean,

@@ -3,23 +3,12 @@
 //! table of the paper's figures against the model's.
 
 use super::bench::Bench;
-use super::charact::{self, frequency_at, sine_fit, split_branches};
+use super::charact::{self, frequency_at, split_branches};
 use super::page::Page;
 use super::plot::{Plot, Series, Style};
-use super::valve::{ports, DITHER, DP_RATED, I_RATED, KGF_CM2, L_MIN, MA};
+use super::sine::{sine_response, SineTest};
+use super::valve::{dither, hold_mean, ports, DP_RATED, I_RATED, KGF_CM2, L_MIN, MA};
 use crate::host::Param;
-use std::f64::consts::PI;
-
-/// How a sine test is sampled: the longest step, the settling and the
-/// measuring windows (each at least the given number of whole periods).
-#[derive(Clone, Copy)]
-pub struct SineTest {
-    pub h_max: f64,
-    pub t_settle: f64,
-    pub n_settle: f64,
-    pub t_meas: f64,
-    pub n_meas: f64,
-}
 
 /// The valve's own tests: 0.5 ms at most, 2 + 3 periods at least.
 pub const VALVE_SINE: SineTest = SineTest {
@@ -30,10 +19,9 @@ pub const VALVE_SINE: SineTest = SineTest {
     n_meas: 3.0,
 };
 
-/// `i_diff = amp·sin(2πft)` (sampled at each step's middle, held over the
-/// step) from rest; the fundamental of `output` over the measuring window,
-/// as (amplitude ratio to `amp`, phase in degrees).
-pub fn sine_gain(
+/// The fundamental of `output` for `i_diff = amp·sin(2πft)`: (amplitude
+/// ratio, phase in degrees).
+fn sine_gain(
     b: &mut Bench,
     params: &[(&str, Param)],
     output: &str,
@@ -41,24 +29,8 @@ pub fn sine_gain(
     f: f64,
     s: SineTest,
 ) -> Result<(f64, f64), String> {
-    let ppp = 40usize.max((1.0 / (f * s.h_max)).ceil() as usize);
-    let h = 1.0 / (f * ppp as f64);
-    let n1 = (s.t_settle * f).max(s.n_settle).ceil() as usize * ppp;
-    let n2 = (s.t_meas * f).max(s.n_meas).ceil() as usize * ppp;
-    let mut inst = b.start("sine", params, (n1 + n2) as f64 * h + 1.0, false)?;
-    let w = 2.0 * PI * f;
-    let (mut t, mut x) = (Vec::with_capacity(n2), Vec::with_capacity(n2));
-    for k in 0..n1 + n2 {
-        inst.set("i_diff", amp * (w * (k as f64 + 0.5) * h).sin())?;
-        inst.step(h)?;
-        if k >= n1 {
-            t.push((k + 1) as f64 * h);
-            x.push(inst.get(output)?);
-        }
-    }
-    inst.finish()?;
-    let (a, ph, _) = sine_fit(&t, &x, f).ok_or("sine fit failed")?;
-    Ok((a / amp, ph.to_degrees()))
+    let r = sine_response(b, params, "i_diff", &[output], amp, f, s)?;
+    Ok((r[0].abs(), r[0].arg_deg()))
 }
 
 /// Unwrap a phase sequence in degrees (no jump above 180° between points).
@@ -116,7 +88,7 @@ fn frequency_response(b: &mut Bench, page: &mut Page) -> Result<Dyn, String> {
     let mut f3_90 = None;
     for (frac, key) in [(0.25, "25"), (0.9, "90")] {
         let mut p = ports(DP_RATED, 0.0);
-        p.push(("dither_amplitude", Param::Real(0.0)));
+        p.push(dither(false));
         let amp = frac * I_RATED;
         let mut g = Vec::new();
         let mut ph = Vec::new();
@@ -210,7 +182,7 @@ fn step_response(b: &mut Bench, page: &mut Page) -> Result<(), String> {
     let mut rows = Vec::new();
     for (frac, key) in [(0.25, "p25"), (-0.25, "m25"), (1.0, "p100"), (-1.0, "m100")] {
         let mut p = ports(DP_RATED, 0.0);
-        p.push(("dither_amplitude", Param::Real(0.0)));
+        p.push(dither(false));
         let (h, t_step, n) = (2e-5, 2e-3, 3000);
         let mut inst = b.start(&format!("step_{key}"), &p, 1.0, true)?;
         let mut pts = Vec::with_capacity(n);
@@ -283,25 +255,15 @@ fn step_response(b: &mut Bench, page: &mut Page) -> Result<(), String> {
 /// Mean of Q_A over whole dither periods from `t0` to `t1` with the current
 /// held at `i` from rest (the physics tests' static point).
 fn static_flow(b: &mut Bench, i: f64, dither_on: bool) -> Result<f64, String> {
-    let ps = 70.0 * KGF_CM2;
-    let mut p = ports(ps, 0.0);
-    p.push((
-        "dither_amplitude",
-        Param::Real(if dither_on { DITHER } else { 0.0 }),
-    ));
-    let (h, t0, t1): (f64, f64, f64) = (5e-4, 0.5, 1.0);
+    let mut p = ports(70.0 * KGF_CM2, 0.0);
+    p.push(dither(dither_on));
+    let h = 5e-4;
     let mut inst = b.start("static", &p, 2.0, false)?;
     inst.set("i_diff", i)?;
-    let (mut s, mut n) = (0.0, 0);
-    for k in 0..(t1 / h).round() as usize {
-        inst.step(h)?;
-        if (k + 1) as f64 * h > t0 + 1e-9 {
-            s += inst.get("Q_A")?;
-            n += 1;
-        }
-    }
+    hold_mean(&mut inst, "Q_A", 1000, h)?; // 0.5 s to settle
+    let q = hold_mean(&mut inst, "Q_A", 1000, h)?;
     inst.finish()?;
-    Ok(s / n as f64)
+    Ok(q)
 }
 
 fn paper_table(b: &mut Bench, page: &mut Page, d: &Dyn) -> Result<(), String> {
@@ -318,7 +280,7 @@ fn paper_table(b: &mut Bench, page: &mut Page, d: &Dyn) -> Result<(), String> {
     let ps = 70.0 * KGF_CM2;
     // flapper resonance
     let mut p = ports(ps, 0.0);
-    p.push(("dither_amplitude", Param::Real(0.0)));
+    p.push(dither(false));
     let fs = [
         200.0, 250.0, 300.0, 330.0, 360.0, 380.0, 400.0, 420.0, 440.0, 470.0, 500.0, 550.0, 600.0,
     ];
