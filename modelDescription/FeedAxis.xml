@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FeedAxis" guid="{8a5df158-0cec-d73d-dcf4-213f7569f018}" description="Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="4">
+<fmiModelDescription fmiVersion="2.0" modelName="FeedAxis" guid="{a4d44004-8843-dbd4-ac9f-087cc80f9820}" description="Hydraulic machine-tool feed axis: double-acting cylinder with compressible oil, table on a hydrostatic guide, NC position loop (P with velocity feed-forward) and trapezoidal move generator; drives the ServoValve" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="4">
   <ModelExchange modelIdentifier="FeedAxis" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FeedAxis" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -83,251 +83,251 @@
   <DefaultExperiment startTime="0" stopTime="6" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="x_cmd" valueReference="0" description="External position command from the NC (used when use_profile = false); velocity feed-forward takes its rate from fmi2SetRealInputDerivatives or the last two values" causality="input" variability="continuous">
+    <ScalarVariable name="x_cmd" valueReference="1" description="External position command from the NC (used when use_profile = false); velocity feed-forward takes its rate from fmi2SetRealInputDerivatives or the last two values" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" min="-10" max="10" start="0.25"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="Q_A" valueReference="1" description="Flow from the valve into chamber A (the chamber at x = 0; positive into the cylinder)" causality="input" variability="continuous">
+    <ScalarVariable name="Q_A" valueReference="2" description="Flow from the valve into chamber A (the chamber at x = 0; positive into the cylinder)" causality="input" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min" min="-0.01" max="0.01" start="0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="Q_B" valueReference="2" description="Flow from the valve into chamber B (the chamber at x = stroke; positive into the cylinder)" causality="input" variability="continuous">
+    <ScalarVariable name="Q_B" valueReference="3" description="Flow from the valve into chamber B (the chamber at x = stroke; positive into the cylinder)" causality="input" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min" min="-0.01" max="0.01" start="0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="F_cut" valueReference="3" description="Cutting force along the axis; positive opposes positive motion (acts on the table as -F_cut)" causality="input" variability="continuous">
+    <ScalarVariable name="F_cut" valueReference="4" description="Cutting force along the axis; positive opposes positive motion (acts on the table as -F_cut)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kgf" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="K_v" valueReference="4" description="Position loop gain [1/s] (velocity per following error): i_cmd = (K_v*(x_ref - x) + velocity_feedforward*v_ref)/K_q; 0 opens the loop" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="K_v" valueReference="5" description="Position loop gain [1/s] (velocity per following error): i_cmd = (K_v*(x_ref - x) + velocity_feedforward*v_ref)/K_q; 0 opens the loop" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="20"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="velocity_feedforward" valueReference="5" description="Fraction of the reference velocity fed forward (0 = pure P loop, following error v/K_v; 1 = full feed-forward)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="velocity_feedforward" valueReference="6" description="Fraction of the reference velocity fed forward (0 = pure P loop, following error v/K_v; 1 = full feed-forward)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="use_profile" valueReference="6" description="true: the built-in trapezoidal move from x0 to x_target is the position reference; false: the input x_cmd is" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="use_profile" valueReference="7" description="true: the built-in trapezoidal move from x0 to x_target is the position reference; false: the input x_cmd is" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="rerun_recording" valueReference="7" description="Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable: a file X.rrd there becomes X.&lt;model&gt;.&lt;instance&gt;.&lt;pid&gt;.&lt;n&gt;.rrd for each recording of each instance), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer, both joined by ; (file.rrd;rerun+http://...) = the file always and the viewer while it listens" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rerun_recording" valueReference="8" description="Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable: a file X.rrd there becomes X.&lt;model&gt;.&lt;instance&gt;.&lt;pid&gt;.&lt;n&gt;.rrd for each recording of each instance), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer, both joined by ; (file.rrd;rerun+http://...) = the file always and the viewer while it listens" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="rerun_recording_id" valueReference="8" description="Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rerun_recording_id" valueReference="9" description="Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="rerun_entity_root" valueReference="9" description="Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other (the instances send no blueprint; the ready layouts are viewer/layouts/&lt;Model&gt;.rbl)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rerun_entity_root" valueReference="10" description="Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other (the instances send no blueprint; the ready layouts are viewer/layouts/&lt;Model&gt;.rbl)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="rel_tol" valueReference="10" description="Relative tolerance of the internal Rosenbrock (RODAS4) integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rel_tol" valueReference="11" description="Relative tolerance of the internal Rosenbrock (RODAS4) integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="x_target" valueReference="11" description="End point of the built-in move (within the stroke)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x_target" valueReference="12" description="End point of the built-in move (within the stroke)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.3"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="feed_rate" valueReference="12" description="Feed rate: the cruise speed of the trapezoidal move (a short move peaks below it)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="feed_rate" valueReference="13" description="Feed rate: the cruise speed of the trapezoidal move (a short move peaks below it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="mm/s" max="2" start="0.01"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="accel" valueReference="13" description="Acceleration and deceleration of the trapezoidal move" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel" valueReference="14" description="Acceleration and deceleration of the trapezoidal move" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" max="100" start="0.1"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="move_start" valueReference="14" description="Time the built-in move starts (the reference rests at x0 before)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="move_start" valueReference="15" description="Time the built-in move starts (the reference rests at x0 before)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="K_q" valueReference="15" description="Velocity gain of valve and cylinder [m/(s.A)], table speed per ampere: ServoValve rated flow 10 L/min at 20 mA over A_A = 10 cm2 (recompute when the areas change)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_q" valueReference="16" description="Velocity gain of valve and cylinder [m/(s.A)], table speed per ampere: ServoValve rated flow 10 L/min at 20 mA over A_A = 10 cm2 (recompute when the areas change)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/(s.A)" max="10000" start="8.333333333333334"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="i_max" valueReference="16" description="Saturation of the valve current command, +-i_max (the ServoValve&apos;s full scale)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="i_max" valueReference="17" description="Saturation of the valve current command, +-i_max (the ServoValve&apos;s full scale)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A" displayUnit="mA" max="0.05" start="0.02"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="A_A" valueReference="17" description="Piston area on the A side (pressure p_A pushes the table towards +x)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="A_A" valueReference="18" description="Piston area on the A side (pressure p_A pushes the table towards +x)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" displayUnit="cm2" max="1" start="0.001"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="A_B" valueReference="18" description="Piston area on the B side (annulus; equal to A_A for the symmetric double-rod cylinder)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="A_B" valueReference="19" description="Piston area on the B side (annulus; equal to A_A for the symmetric double-rod cylinder)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" displayUnit="cm2" max="1" start="0.001"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="stroke" valueReference="19" description="Stroke L: end stops at x = 0 (A-end) and x = L (B-end)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stroke" valueReference="20" description="Stroke L: end stops at x = 0 (A-end) and x = L (B-end)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" max="10" start="0.5"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="V_A0" valueReference="20" description="Dead volume of chamber A (at x = 0) including the line to the valve: V_A = V_A0 + A_A*x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V_A0" valueReference="21" description="Dead volume of chamber A (at x = 0) including the line to the valve: V_A = V_A0 + A_A*x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="cm3" max="1" start="0.0001"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="V_B0" valueReference="21" description="Dead volume of chamber B (at x = L) including the line to the valve: V_B = V_B0 + A_B*(L - x)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V_B0" valueReference="22" description="Dead volume of chamber B (at x = L) including the line to the valve: V_B = V_B0 + A_B*(L - x)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="cm3" max="1" start="0.0001"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="bulk_modulus" valueReference="22" description="Effective bulk modulus of the oil in the chambers and lines" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bulk_modulus" valueReference="23" description="Effective bulk modulus of the oil in the chambers and lines" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" max="100000000000" start="1400000000"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="C_i" valueReference="23" description="Internal (cross-piston) laminar leakage conductance, Q_Li = C_i*(p_A - p_B); the default gives the hydraulic damping ratio 0.1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_i" valueReference="24" description="Internal (cross-piston) laminar leakage conductance, Q_Li = C_i*(p_A - p_B); the default gives the hydraulic damping ratio 0.1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="5e-12"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="C_e" valueReference="24" description="External laminar leakage conductance of each chamber to tank (gauge 0), Q_Le = C_e*p" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_e" valueReference="25" description="External laminar leakage conductance of each chamber to tank (gauge 0), Q_Le = C_e*p" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="p_init" valueReference="25" description="Initial mean chamber pressure (half the ServoValve&apos;s 70 kgf/cm2 supply); p_A, p_B start at it, balanced against the initial F_cut" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_init" valueReference="26" description="Initial mean chamber pressure (half the ServoValve&apos;s 70 kgf/cm2 supply); p_A, p_B start at it, balanced against the initial F_cut" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="kgf/cm2" min="0" max="98066500" start="3432327.5"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="stop_stiffness" valueReference="26" description="Contact stiffness of the end stops (critically damped against the moving mass)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stop_stiffness" valueReference="27" description="Contact stiffness of the end stops (critically damped against the moving mass)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" max="1000000000000" start="1000000000"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="x0" valueReference="27" description="Initial table (piston) position from the A-end (within the stroke); the move starts here" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0" valueReference="28" description="Initial table (piston) position from the A-end (within the stroke); the move starts here" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="10" start="0.25"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="M" valueReference="28" description="Moving mass: table, workpiece, piston and rod" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="M" valueReference="29" description="Moving mass: table, workpiece, piston and rod" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" max="100000" start="200"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="eta" valueReference="29" description="Oil viscosity in the guide film (the HydrostaticGuide&apos;s Table 1: 1.40e-7 kgf.s/cm2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta" valueReference="30" description="Oil viscosity in the guide film (the HydrostaticGuide&apos;s Table 1: 1.40e-7 kgf.s/cm2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" max="10" start="0.013729310000000002"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="A_film" valueReference="30" description="Sheared land area of the hydrostatic guide pads: film friction F = eta*A_film*v/h_film" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="A_film" valueReference="31" description="Sheared land area of the hydrostatic guide pads: film friction F = eta*A_film*v/h_film" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" displayUnit="cm2" max="100" start="0.03"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="h_film" valueReference="31" description="Guide film thickness (the HydrostaticGuide&apos;s H0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_film" valueReference="32" description="Guide film thickness (the HydrostaticGuide&apos;s H0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" max="0.01" start="9.999999999999999e-5"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="F_coulomb" valueReference="32" description="Coulomb (sliding) friction of the cylinder seals; 0 = the hydrostatic ideal" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_coulomb" valueReference="33" description="Coulomb (sliding) friction of the cylinder seals; 0 = the hydrostatic ideal" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kgf" min="0" max="100000" start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="F_stribeck" valueReference="33" description="Breakaway friction above F_coulomb, fading with speed: (F_coulomb + F_stribeck*exp(-(v/v_stribeck)^2))*tanh(v/v_creep)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_stribeck" valueReference="34" description="Breakaway friction above F_coulomb, fading with speed: (F_coulomb + F_stribeck*exp(-(v/v_stribeck)^2))*tanh(v/v_creep)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kgf" min="0" max="100000" start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="v_stribeck" valueReference="34" description="Stribeck velocity: the breakaway excess fades over this speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_stribeck" valueReference="35" description="Stribeck velocity: the breakaway excess fades over this speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="mm/s" max="1" start="0.001"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="v_creep" valueReference="35" description="Regularisation speed of the Coulomb/Stribeck friction (creep speed when it holds the table)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_creep" valueReference="36" description="Regularisation speed of the Coulomb/Stribeck friction (creep speed when it holds the table)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="mm/s" max="1" start="9.999999999999999e-6"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="F_normal_extra" valueReference="36" description="Vertical load on the guide besides the table weight (workpiece, clamping; negative subtracts, e.g. -weight_mg of a guide model that counts its own weight)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_normal_extra" valueReference="37" description="Vertical load on the guide besides the table weight (workpiece, clamping; negative subtracts, e.g. -weight_mg of a guide model that counts its own weight)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kgf" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="cut_normal_ratio" valueReference="37" description="Vertical (guide) component of the cutting force per unit F_cut" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cut_normal_ratio" valueReference="38" description="Vertical (guide) component of the cutting force per unit F_cut" causality="parameter" variability="fixed" initial="exact">
       <Real min="-2" max="2" start="0.3"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="F_cut_step" valueReference="38" description="Built-in cut: this force is added to the input F_cut from t_cut_step on (for hosts without a signal source, e.g. an SSP run); 0 = off" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_cut_step" valueReference="39" description="Built-in cut: this force is added to the input F_cut from t_cut_step on (for hosts without a signal source, e.g. an SSP run); 0 = off" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kgf" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="t_cut_step" valueReference="39" description="Time at which F_cut_step starts (a step inside a communication step is integrated exactly)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_cut_step" valueReference="40" description="Time at which F_cut_step starts (a step inside a communication step is integrated exactly)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="lin_f_h" valueReference="40" description="Hydraulic natural frequency at x0: sqrt(beta*(A_A^2/V_A + A_B^2/V_B)/M)/(2 pi) (= sqrt(4 beta A^2/(V_t M))/(2 pi) at mid-stroke, symmetric)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="lin_f_h" valueReference="41" description="Hydraulic natural frequency at x0: sqrt(beta*(A_A^2/V_A + A_B^2/V_B)/M)/(2 pi) (= sqrt(4 beta A^2/(V_t M))/(2 pi) at mid-stroke, symmetric)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="lin_zeta_h" valueReference="41" description="Damping ratio of the hydraulic mode at x0 from leakage and film friction (valve blocked); an ideal-valve P loop is stable for K_v &lt; 2 zeta omega_h" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="lin_zeta_h" valueReference="42" description="Damping ratio of the hydraulic mode at x0 from leakage and film friction (valve blocked); an ideal-valve P loop is stable for K_v &lt; 2 zeta omega_h" causality="calculatedParameter" variability="fixed">
       <Real/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="i_cmd" valueReference="42" description="Valve current command (to the ServoValve&apos;s i_diff), saturated at +-i_max" causality="output" variability="continuous">
+    <ScalarVariable name="i_cmd" valueReference="43" description="Valve current command (to the ServoValve&apos;s i_diff), saturated at +-i_max" causality="output" variability="continuous">
       <Real unit="A" displayUnit="mA"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="p_A" valueReference="43" description="Chamber A pressure (gauge, not below absolute vacuum; to the valve&apos;s p_A)" causality="output" variability="continuous">
+    <ScalarVariable name="p_A" valueReference="44" description="Chamber A pressure (gauge, not below absolute vacuum; to the valve&apos;s p_A)" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="p_B" valueReference="44" description="Chamber B pressure (gauge, not below absolute vacuum; to the valve&apos;s p_B)" causality="output" variability="continuous">
+    <ScalarVariable name="p_B" valueReference="45" description="Chamber B pressure (gauge, not below absolute vacuum; to the valve&apos;s p_B)" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="x_table" valueReference="45" description="Table (piston) position from the A-end" causality="output" variability="continuous">
+    <ScalarVariable name="x_table" valueReference="46" description="Table (piston) position from the A-end" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="v_table" valueReference="46" description="Table velocity" causality="output" variability="continuous">
+    <ScalarVariable name="v_table" valueReference="47" description="Table velocity" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="following_error" valueReference="47" description="Following error x_ref - x_table" causality="output" variability="continuous">
+    <ScalarVariable name="following_error" valueReference="48" description="Following error x_ref - x_table" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="x_ref" valueReference="48" description="Position reference: the trapezoidal move or x_cmd" causality="output" variability="continuous">
+    <ScalarVariable name="x_ref" valueReference="49" description="Position reference: the trapezoidal move or x_cmd" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="v_ref" valueReference="49" description="Reference velocity: of the trapezoidal move, or the rate of x_cmd" causality="output" variability="continuous">
+    <ScalarVariable name="v_ref" valueReference="50" description="Reference velocity: of the trapezoidal move, or the rate of x_cmd" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="F_normal" valueReference="50" description="Vertical load handed to the guide: M*g + F_normal_extra + cut_normal_ratio*(F_cut + the built-in F_cut_step once on)" causality="output" variability="continuous">
+    <ScalarVariable name="F_normal" valueReference="51" description="Vertical load handed to the guide: M*g + F_normal_extra + cut_normal_ratio*(F_cut + the built-in F_cut_step once on)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="F_cut_total" valueReference="51" description="Cutting force acting on the table: the input F_cut plus the built-in F_cut_step once on" causality="output" variability="continuous">
+    <ScalarVariable name="F_cut_total" valueReference="52" description="Cutting force acting on the table: the input F_cut plus the built-in F_cut_step once on" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="F_friction" valueReference="52" description="Friction on the table, opposing v: guide film shear plus Coulomb/Stribeck" causality="output" variability="continuous">
+    <ScalarVariable name="F_friction" valueReference="53" description="Friction on the table, opposing v: guide film shear plus Coulomb/Stribeck" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="F_stop" valueReference="53" description="End-stop contact force on the piston (positive pushes towards +x; 0 off the stops)" causality="output" variability="continuous">
+    <ScalarVariable name="F_stop" valueReference="54" description="End-stop contact force on the piston (positive pushes towards +x; 0 off the stops)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="state.x" valueReference="54" description="Table position x from the A-end" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.x" valueReference="55" description="Table position x from the A-end" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="state.v" valueReference="55" description="Table velocity dx/dt" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.v" valueReference="56" description="Table velocity dx/dt" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="state.p_A" valueReference="56" description="Chamber A pressure" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.p_A" valueReference="57" description="Chamber A pressure" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" nominal="100000"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="state.p_B" valueReference="57" description="Chamber B pressure" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.p_B" valueReference="58" description="Chamber B pressure" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" nominal="100000"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="der(state.x)" valueReference="58" description="Time derivative of state.x" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.x)" valueReference="59" description="Time derivative of state.x" causality="local" variability="continuous" initial="calculated">
       <Real derivative="55"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="der(state.v)" valueReference="59" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.v)" valueReference="60" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated">
       <Real derivative="56"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="der(state.p_A)" valueReference="60" description="Time derivative of state.p_A" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.p_A)" valueReference="61" description="Time derivative of state.p_A" causality="local" variability="continuous" initial="calculated">
       <Real derivative="57"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="der(state.p_B)" valueReference="61" description="Time derivative of state.p_B" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.p_B)" valueReference="62" description="Time derivative of state.p_B" causality="local" variability="continuous" initial="calculated">
       <Real derivative="58"/>
     </ScalarVariable>
   </ModelVariables>
@@ -353,28 +353,28 @@
       <Unknown index="62" dependencies="3 55 56 57 58" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
+      <Unknown index="41" dependencies="5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="2 4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="3 4 5 6 7 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{7b2b2ec0-4219-0be7-76b3-d7c6955c31dc}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="7">
+<fmiModelDescription fmiVersion="2.0" modelName="ServoValve" guid="{6e776cf8-c88a-b78a-be94-b78645b71494}" description="Hydraulically balanced two-stage electro-hydraulic servo valve (Oshima &amp; Kanai, Hitachi Review 1958): torque motor, flapper-nozzle pilot with spool-modulated control orifices, 4-way main stage" author="hydroservo" version="0.1.0" generationTool="hydroservo 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="7">
   <ModelExchange modelIdentifier="ServoValve" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ServoValve" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -97,311 +97,311 @@
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="i_diff" valueReference="0" description="Differential coil current i1 - i2 (full scale +-20 mA, coil rating +-50 mA)" causality="input" variability="continuous">
+    <ScalarVariable name="i_diff" valueReference="1" description="Differential coil current i1 - i2 (full scale +-20 mA, coil rating +-50 mA)" causality="input" variability="continuous">
       <Real unit="A" displayUnit="mA" min="-0.05" max="0.05" start="0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="p_S" valueReference="1" description="Supply pressure (gauge)" causality="input" variability="continuous">
+    <ScalarVariable name="p_S" valueReference="2" description="Supply pressure (gauge)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kgf/cm2" min="0" max="49033250" start="6864655"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="p_T" valueReference="2" description="Tank (return) pressure (gauge); nozzles drain to it" causality="input" variability="continuous">
+    <ScalarVariable name="p_T" valueReference="3" description="Tank (return) pressure (gauge); nozzles drain to it" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kgf/cm2" min="-101325" max="49033250" start="0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="p_A" valueReference="3" description="Load port A pressure (gauge); may exceed supply (reverse flow)" causality="input" variability="continuous">
+    <ScalarVariable name="p_A" valueReference="4" description="Load port A pressure (gauge); may exceed supply (reverse flow)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kgf/cm2" min="-101325" max="98066500" start="3432327.5"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="p_B" valueReference="4" description="Load port B pressure (gauge); may exceed supply (reverse flow)" causality="input" variability="continuous">
+    <ScalarVariable name="p_B" valueReference="5" description="Load port B pressure (gauge); may exceed supply (reverse flow)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kgf/cm2" min="-101325" max="98066500" start="3432327.5"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="dither_amplitude" valueReference="5" description="Amplitude of the sinusoidal dither current added to i_diff (section 5: 100 c/s dither removes the dead band)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="dither_amplitude" valueReference="6" description="Amplitude of the sinusoidal dither current added to i_diff (section 5: 100 c/s dither removes the dead band)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="A" displayUnit="mA" min="0" max="0.02" start="0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="dither_frequency" valueReference="6" description="Dither frequency" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="dither_frequency" valueReference="7" description="Dither frequency" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Hz" min="0" max="5000" start="100"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="compressible" valueReference="7" description="Oil compressibility in the two nozzle chambers (false = the paper&apos;s incompressible assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="compressible" valueReference="8" description="Oil compressibility in the two nozzle chambers (false = the paper&apos;s incompressible assumption)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="rerun_recording" valueReference="8" description="Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable: a file X.rrd there becomes X.&lt;model&gt;.&lt;instance&gt;.&lt;pid&gt;.&lt;n&gt;.rrd for each recording of each instance), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer, both joined by ; (file.rrd;rerun+http://...) = the file always and the viewer while it listens" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rerun_recording" valueReference="9" description="Rerun recording of this instance: empty = off (or the HYDROSERVO_RERUN environment variable: a file X.rrd there becomes X.&lt;model&gt;.&lt;instance&gt;.&lt;pid&gt;.&lt;n&gt;.rrd for each recording of each instance), a path ending in .rrd = write that file, rerun+http://host:port/proxy = stream to a running viewer, both joined by ; (file.rrd;rerun+http://...) = the file always and the viewer while it listens" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="rerun_recording_id" valueReference="9" description="Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rerun_recording_id" valueReference="10" description="Recording id: empty = a new one per instance; instances (or processes) given the same id and application end up in one recording when opened together" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="rerun_entity_root" valueReference="10" description="Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other (the instances send no blueprint; the ready layouts are viewer/layouts/&lt;Model&gt;.rbl)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rerun_entity_root" valueReference="11" description="Prefix for every entity path of this instance (e.g. /run_b) so two runs in one recording plot over each other (the instances send no blueprint; the ready layouts are viewer/layouts/&lt;Model&gt;.rbl)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="rel_tol" valueReference="11" description="Relative tolerance of the internal Rosenbrock (RODAS4) integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rel_tol" valueReference="12" description="Relative tolerance of the internal Rosenbrock (RODAS4) integrator" causality="parameter" variability="fixed" initial="exact">
       <Real min="1e-12" max="0.1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="phi_m" valueReference="12" description="Total permanent-magnet flux through the pole gaps, eq. (1) (gives 1.5 kgf attraction per pole at null)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="phi_m" valueReference="13" description="Total permanent-magnet flux through the pole gaps, eq. (1) (gives 1.5 kgf attraction per pole at null)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Wb" displayUnit="Mx" start="8.6e-5"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="gap_Xg" valueReference="13" description="Pole gap length, one side, at null (Xg)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gap_Xg" valueReference="14" description="Pole gap length, one side, at null (Xg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0005"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="pole_area_S" valueReference="14" description="Pole face area S" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pole_area_S" valueReference="15" description="Pole face area S" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" displayUnit="cm2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="coil_turns_n" valueReference="15" description="Turns n of each coil, eq. (9)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="coil_turns_n" valueReference="16" description="Turns n of each coil, eq. (9)" causality="parameter" variability="fixed" initial="exact">
       <Real start="342"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="arm_lg" valueReference="16" description="Pin axis to pole-gap centre (lg), eq. (22)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="arm_lg" valueReference="17" description="Pin axis to pole-gap centre (lg), eq. (22)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.005"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="arm_lf" valueReference="17" description="Pin axis to nozzle (lf), eq. (25)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="arm_lf" valueReference="18" description="Pin axis to nozzle (lf), eq. (25)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.015"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="inertia_J" valueReference="18" description="Armature-flapper inertia about the pin, eq. (22) (sets the 400 Hz natural frequency)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="inertia_J" valueReference="19" description="Armature-flapper inertia about the pin, eq. (22) (sets the 400 Hz natural frequency)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="9.32e-7"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="damping_bf" valueReference="19" description="Flapper viscous coefficient bf (damping ratio 0.15)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_bf" valueReference="20" description="Flapper viscous coefficient bf (damping ratio 0.15)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0" start="0.0007"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="pin_stiffness_kP" valueReference="20" description="Torsion stiffness kP of the pin (twice the magnetic negative spring)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pin_stiffness_kP" valueReference="21" description="Torsion stiffness kP of the pin (twice the magnetic negative spring)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="11.77"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="i_coercive" valueReference="21" description="Coercive current of the armature iron: half-width of the magnetic hysteresis (play) band (Fig. 9: ~5 % loop)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="i_coercive" valueReference="22" description="Coercive current of the armature iron: half-width of the magnetic hysteresis (play) band (Fig. 9: ~5 % loop)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="A" displayUnit="mA" min="0" start="0.0005"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="tau_eddy" valueReference="22" description="Eddy-current relaxation time of the armature magnetisation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_eddy" valueReference="23" description="Eddy-current relaxation time of the armature magnetisation" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5e-5"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="rho" valueReference="23" description="Oil density (the oil of Takeshita et al., 9.10e-4 kgf/cm3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho" valueReference="24" description="Oil density (the oil of Takeshita et al., 9.10e-4 kgf/cm3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" start="910"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="nozzle_d1" valueReference="24" description="Nozzle diameter d1, eq. (27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nozzle_d1" valueReference="25" description="Nozzle diameter d1, eq. (27)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0005"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="nozzle_gap_X" valueReference="25" description="Nozzle-flapper gap at null X, eq. (27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nozzle_gap_X" valueReference="26" description="Nozzle-flapper gap at null X, eq. (27)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" start="3.9999999999999996e-5"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="alpha_1" valueReference="26" description="Nozzle-flapper flow coefficient alpha1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_1" valueReference="27" description="Nozzle-flapper flow coefficient alpha1" causality="parameter" variability="fixed" initial="exact">
       <Real max="1" start="0.6"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="orifice_d0" valueReference="27" description="Spool passage diameter at the control orifice d0, eq. (26)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="orifice_d0" valueReference="28" description="Spool passage diameter at the control orifice d0, eq. (26)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0005"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="alpha_0" valueReference="28" description="Control-orifice flow coefficient alpha0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_0" valueReference="29" description="Control-orifice flow coefficient alpha0" causality="parameter" variability="fixed" initial="exact">
       <Real max="1" start="0.6"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="cone_theta" valueReference="29" description="Half-angle theta of the conical control orifice (sin theta = 0.1 from design rule (40))" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cone_theta" valueReference="30" description="Half-angle theta of the conical control orifice (sin theta = 0.1 from design rule (40))" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" max="1.5" start="0.100167421"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="stroke_Y" valueReference="30" description="Control-orifice opening at null Y (one-side spool stroke scale), eq. (26)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stroke_Y" valueReference="31" description="Control-orifice opening at null Y (one-side spool stroke scale), eq. (26)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0004"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="face_area_A" valueReference="31" description="Spool end-face area A carrying the nozzle back pressure, eq. (29)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="face_area_A" valueReference="32" description="Spool end-face area A carrying the nozzle back pressure, eq. (29)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" displayUnit="mm2" start="1.45e-5"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="spool_mass_m" valueReference="32" description="Spool mass m, eq. (30)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spool_mass_m" valueReference="33" description="Spool mass m, eq. (30)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="g" start="0.0055"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="spool_damping_b" valueReference="33" description="Spool viscous coefficient b (oil shear in the 5 um radial clearance), eq. (30)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spool_damping_b" valueReference="34" description="Spool viscous coefficient b (oil shear in the 5 um radial clearance), eq. (30)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="lock_friction" valueReference="34" description="Coulomb (hydraulic-lock) friction of the spool as a fraction of A*(p_S - p_T): causes the +-2 mA dead band" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lock_friction" valueReference="35" description="Coulomb (hydraulic-lock) friction of the spool as a fraction of A*(p_S - p_T): causes the +-2 mA dead band" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.028"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="kinetic_ratio" valueReference="35" description="Kinetic (sliding) friction as a fraction of the static (breakaway) friction" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kinetic_ratio" valueReference="36" description="Kinetic (sliding) friction as a fraction of the static (breakaway) friction" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.3"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="v_stribeck" valueReference="36" description="Stribeck velocity: the friction falls from static to kinetic over this sliding speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_stribeck" valueReference="37" description="Stribeck velocity: the friction falls from static to kinetic over this sliding speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.005"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="spool_stop" valueReference="37" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spool_stop" valueReference="38" description="Spool stroke end stop (each side, &lt; stroke_Y)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.00025"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="bulk_modulus" valueReference="38" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bulk_modulus" valueReference="39" description="Oil bulk modulus (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" start="1400000000"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="chamber_volume" valueReference="39" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="chamber_volume" valueReference="40" description="Oil volume of each nozzle chamber (used when compressible = true)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="cm3" start="3e-7"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="port_width_w" valueReference="40" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="port_width_w" valueReference="41" description="Metering-edge width of each main port (rated 10 L/min at 70 kgf/cm2, 20 mA, no load)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.021"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="lap" valueReference="41" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lap" valueReference="42" description="Main-stage lap: &gt; 0 overlap, &lt; 0 underlap, 0 critical" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="-0.0002" max="0.0002" start="0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="radial_clearance" valueReference="42" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="radial_clearance" valueReference="43" description="Radial clearance of the metering edges (null leakage)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" start="2e-6"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="Cd_main" valueReference="43" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Cd_main" valueReference="44" description="Discharge coefficient of the main metering edges" causality="parameter" variability="fixed" initial="exact">
       <Real max="1" start="0.61"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="lin_flapper_fn" valueReference="44" description="Linear theory, eq. (24): flapper natural frequency sqrt((kP - magnetic spring)/J)/(2 pi)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="lin_flapper_fn" valueReference="45" description="Linear theory, eq. (24): flapper natural frequency sqrt((kP - magnetic spring)/J)/(2 pi)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="lin_flapper_zeta" valueReference="45" description="Linear theory, eq. (24): flapper damping ratio" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="lin_flapper_zeta" valueReference="46" description="Linear theory, eq. (24): flapper damping ratio" causality="calculatedParameter" variability="fixed">
       <Real/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="lin_spool_k" valueReference="46" description="Linear theory, eq. (41): hydraulic spool stiffness A ps / Y" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="lin_spool_k" valueReference="47" description="Linear theory, eq. (41): hydraulic spool stiffness A ps / Y" causality="calculatedParameter" variability="fixed">
       <Real unit="N/m"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="lin_spool_c" valueReference="47" description="Linear theory, eq. (41): spool damping b + A^2 sqrt(rho ps)/(pi alpha1 d1 X)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="lin_spool_c" valueReference="48" description="Linear theory, eq. (41): spool damping b + A^2 sqrt(rho ps)/(pi alpha1 d1 X)" causality="calculatedParameter" variability="fixed">
       <Real unit="N.s/m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="lin_gain_y_per_i" valueReference="48" description="Linear theory, eqs. (24)(25)(41) = printed (43)/X: static spool displacement per differential current" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="lin_gain_y_per_i" valueReference="49" description="Linear theory, eqs. (24)(25)(41) = printed (43)/X: static spool displacement per differential current" causality="calculatedParameter" variability="fixed">
       <Real unit="m/A" displayUnit="um/mA"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="x_flapper" valueReference="49" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous">
+    <ScalarVariable name="x_flapper" valueReference="50" description="Flapper displacement at the nozzle x (positive closes the left nozzle), eq. (25)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="y_spool" valueReference="50" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous">
+    <ScalarVariable name="y_spool" valueReference="51" description="Spool displacement y (positive opens supply to port A)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="v_spool" valueReference="51" description="Spool velocity" causality="output" variability="continuous">
+    <ScalarVariable name="v_spool" valueReference="52" description="Spool velocity" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="p_nozzle_left" valueReference="52" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous">
+    <ScalarVariable name="p_nozzle_left" valueReference="53" description="Left nozzle back pressure p0 on the spool face, eqs. (26)-(28)" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="p_nozzle_right" valueReference="53" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous">
+    <ScalarVariable name="p_nozzle_right" valueReference="54" description="Right nozzle back pressure p0&apos;" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="kgf/cm2"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="Q_A" valueReference="54" description="Flow out of port A into the load" causality="output" variability="continuous">
+    <ScalarVariable name="Q_A" valueReference="55" description="Flow out of port A into the load" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="Q_B" valueReference="55" description="Flow out of port B into the load" causality="output" variability="continuous">
+    <ScalarVariable name="Q_B" valueReference="56" description="Flow out of port B into the load" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="Q_pilot" valueReference="56" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous">
+    <ScalarVariable name="Q_pilot" valueReference="57" description="Pilot flow through both control orifices Q0 + Q0&apos;" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="Q_supply" valueReference="57" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous">
+    <ScalarVariable name="Q_supply" valueReference="58" description="Total flow drawn from supply (pilot + main stage)" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="F_magnetic" valueReference="58" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous">
+    <ScalarVariable name="F_magnetic" valueReference="59" description="Net pole force F1 - F2 driving the armature, eqs. (10)-(12)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="F_pole_1" valueReference="59" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous">
+    <ScalarVariable name="F_pole_1" valueReference="60" description="Attraction F1 at the upper-left/lower-right poles, eq. (10)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="F_pole_2" valueReference="60" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous">
+    <ScalarVariable name="F_pole_2" valueReference="61" description="Attraction F2 at the upper-right/lower-left poles, eq. (11)" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="i_magnetic" valueReference="61" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous">
+    <ScalarVariable name="i_magnetic" valueReference="62" description="Effective magnetising current after the iron&apos;s hysteresis" causality="output" variability="continuous">
       <Real unit="A" displayUnit="mA"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="F_friction" valueReference="62" description="Coulomb friction force on the spool" causality="output" variability="continuous">
+    <ScalarVariable name="F_friction" valueReference="63" description="Coulomb friction force on the spool" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kgf"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="state.theta" valueReference="63" description="Armature/flapper rotation angle θ (x_flapper = l_f θ)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.theta" valueReference="64" description="Armature/flapper rotation angle θ (x_flapper = l_f θ)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad" nominal="0.001"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="state.omega" valueReference="64" description="Armature angular velocity dθ/dt" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.omega" valueReference="65" description="Armature angular velocity dθ/dt" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" nominal="1"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="state.y" valueReference="65" description="Spool displacement y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.y" valueReference="66" description="Spool displacement y" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" nominal="0.0001"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="state.v" valueReference="66" description="Spool velocity dy/dt" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.v" valueReference="67" description="Spool velocity dy/dt" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="state.i_m" valueReference="67" description="Magnetising current after the iron&apos;s hysteresis" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.i_m" valueReference="68" description="Magnetising current after the iron&apos;s hysteresis" causality="local" variability="continuous" initial="calculated">
       <Real unit="A" nominal="0.01"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="state.p_0" valueReference="68" description="Left nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.p_0" valueReference="69" description="Left nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="state.p_0r" valueReference="69" description="Right nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.p_0r" valueReference="70" description="Right nozzle chamber pressure (a state only when compressible; else constant)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="der(state.theta)" valueReference="70" description="Time derivative of state.theta" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.theta)" valueReference="71" description="Time derivative of state.theta" causality="local" variability="continuous" initial="calculated">
       <Real derivative="64"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="der(state.omega)" valueReference="71" description="Time derivative of state.omega" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.omega)" valueReference="72" description="Time derivative of state.omega" causality="local" variability="continuous" initial="calculated">
       <Real derivative="65"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="der(state.y)" valueReference="72" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.y)" valueReference="73" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated">
       <Real derivative="66"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="der(state.v)" valueReference="73" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.v)" valueReference="74" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated">
       <Real derivative="67"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="der(state.i_m)" valueReference="74" description="Time derivative of state.i_m" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.i_m)" valueReference="75" description="Time derivative of state.i_m" causality="local" variability="continuous" initial="calculated">
       <Real derivative="68"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="der(state.p_0)" valueReference="75" description="Time derivative of state.p_0" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.p_0)" valueReference="76" description="Time derivative of state.p_0" causality="local" variability="continuous" initial="calculated">
       <Real derivative="69"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="der(state.p_0r)" valueReference="76" description="Time derivative of state.p_0r" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.p_0r)" valueReference="77" description="Time derivative of state.p_0r" causality="local" variability="continuous" initial="calculated">
       <Real derivative="70"/>
     </ScalarVariable>
   </ModelVariables>
@@ -432,39 +432,39 @@
       <Unknown index="77" dependencies="2 3 64 66 67 70" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
+      <Unknown index="45" dependencies="6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="2 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="2 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 5 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="1 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="1 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="1 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="1 2 3 6 7 8 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -25,6 +25,7 @@ pub mod hydraulics;
 pub mod model;
 pub mod model_description;
 pub mod model_description3;
+pub mod model_structure;
 pub mod models;
 pub mod recording;
 pub mod registry;

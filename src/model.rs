@@ -56,6 +56,10 @@ pub struct StateVar {
     /// this table) and of inputs (as in the variable table), over every
     /// parameter setting — `<Derivatives>` in the modelDescription.
     pub depends_on: &'static [&'static str],
+    /// The inputs (names in the variable table) the state's initial value
+    /// is computed from in `Model::initialize` — `<InitialUnknowns>`
+    /// (`model_structure`); checked by perturbation.
+    pub initial_depends_on: &'static [&'static str],
 }
 
 /// The nominals of a state table, as the solver's scale array.
@@ -108,6 +112,12 @@ pub trait Model: Sized + Clone + Serialize + DeserializeOwned + Send + 'static {
     const INTERPOLATED_INPUTS: &'static [u32] = &[];
     /// Physics and parameter notes for the generated documentation (HTML).
     const DOC_HTML: &'static str;
+    /// Model Exchange under a fixed-step explicit host: the largest stable
+    /// explicit-Euler step [s] at the operating points of
+    /// docs/model_exchange.md, from the eigenvalues of the exact Jacobian
+    /// (h < 2|Re λ|/|λ|², tests/me_stiffness.rs). In the generated
+    /// documentation, with what such a host should use instead.
+    const EULER_STEP_MAX: f64;
 
     /// Generated documentation (HTML) computed from the default parameters,
     /// e.g. reproduced paper coefficients.

@@ -69,10 +69,6 @@ pub fn variability(v: Variability) -> &'static str {
     }
 }
 
-fn index_of(table: &[Var], name: &str) -> Option<usize> {
-    table.iter().position(|v| v.name == name).map(|i| i + 1)
-}
-
 /// The complete modelDescription.xml of model `M`.
 pub fn model_description<M: Model>() -> String {
     let table = M::VARIABLES;
@@ -140,6 +136,7 @@ pub fn model_description<M: Model>() -> String {
     // Model Exchange: the continuous states and their derivatives, after the table
     let n = table.len();
     let k = M::STATES.len();
+    let layout = crate::model_description3::Layout::of::<M>();
     for (j, st) in M::STATES.iter().enumerate() {
         let unit = if st.unit.is_empty() {
             String::new()
@@ -151,7 +148,7 @@ pub fn model_description<M: Model>() -> String {
             x,
             r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="local" variability="continuous" initial="calculated">"#,
             xml_escape(st.name),
-            n + j,
+            layout.state(j),
             xml_escape(st.description)
         );
         let _ = writeln!(x, "      <Real{unit} nominal=\"{}\"/>", num(st.nominal));
@@ -163,7 +160,7 @@ pub fn model_description<M: Model>() -> String {
             x,
             r#"    <ScalarVariable name="der({})" valueReference="{}" description="Time derivative of {}" causality="local" variability="continuous" initial="calculated">"#,
             xml_escape(st.name),
-            n + k + j,
+            layout.derivative(j),
             xml_escape(st.name)
         );
         let _ = writeln!(x, r#"      <Real derivative="{}"/>"#, n + j + 1);
@@ -171,72 +168,28 @@ pub fn model_description<M: Model>() -> String {
     }
     let _ = writeln!(x, "  </ModelVariables>");
     let _ = writeln!(x, "  <ModelStructure>");
-    let outputs: Vec<(usize, &Var)> = table
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .collect();
-    let _ = writeln!(x, "    <Outputs>");
-    for (i, v) in &outputs {
-        // direct feedthrough from the table, plus every continuous state
-        // (Model Exchange: outputs are functions of the states)
-        let deps: Vec<String> = v
-            .depends_on
-            .iter()
-            .filter_map(|n| index_of(table, n))
-            .chain((0..k).map(|j| n + j + 1))
-            .map(|i| i.to_string())
-            .collect();
-        let kinds = vec!["dependent"; deps.len()].join(" ");
+    // the dependency lists, shared with FMI 3.0 (value reference = index)
+    let element = |x: &mut String, u: &crate::model_structure::Unknown| {
         let _ = writeln!(
             x,
-            r#"      <Unknown index="{}" dependencies="{}" dependenciesKind="{}"/>"#,
-            i + 1,
-            deps.join(" "),
-            kinds
+            r#"      <Unknown index="{}"{}/>"#,
+            u.vr,
+            crate::model_structure::deps_attr(&u.deps)
         );
+    };
+    let _ = writeln!(x, "    <Outputs>");
+    for u in crate::model_structure::outputs::<M>() {
+        element(&mut x, &u);
     }
     let _ = writeln!(x, "    </Outputs>");
-    // the derivatives: their states and inputs, from the state table
     let _ = writeln!(x, "    <Derivatives>");
-    for (j, st) in M::STATES.iter().enumerate() {
-        let mut deps: Vec<usize> = st
-            .depends_on
-            .iter()
-            .filter_map(|d| {
-                M::STATES
-                    .iter()
-                    .position(|s| s.name == *d)
-                    .map(|i| n + i + 1)
-                    .or_else(|| index_of(table, d))
-            })
-            .collect();
-        deps.sort_unstable();
-        let list: Vec<String> = deps.iter().map(|i| i.to_string()).collect();
-        let _ = writeln!(
-            x,
-            r#"      <Unknown index="{}" dependencies="{}" dependenciesKind="{}"/>"#,
-            n + k + j + 1,
-            list.join(" "),
-            vec!["dependent"; list.len()].join(" ")
-        );
+    for u in crate::model_structure::derivatives::<M>() {
+        element(&mut x, &u);
     }
     let _ = writeln!(x, "    </Derivatives>");
     let _ = writeln!(x, "    <InitialUnknowns>");
-    let initial: Vec<usize> = table
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| {
-            matches!(
-                v.causality,
-                Causality::Output | Causality::CalculatedParameter
-            )
-        })
-        .map(|(i, _)| i)
-        .collect();
-    // ... and the continuous states and their derivatives (calculated at initialisation)
-    for i in initial.iter().copied().chain(n..n + 2 * k) {
-        let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
+    for u in crate::model_structure::initial_unknowns::<M>() {
+        element(&mut x, &u);
     }
     let _ = writeln!(x, "    </InitialUnknowns>");
     let _ = writeln!(x, "  </ModelStructure>");

@@ -9,11 +9,14 @@
 
 use crate::model::Model;
 use crate::model_description::{causality, num, real_attributes, variability, xml_escape};
+use crate::model_structure::{self, deps_attr};
 use crate::simulation::Simulation;
-use crate::variables::{Causality, Start, Var};
+use crate::variables::{Causality, Start, Var, FIRST_VR};
 use std::fmt::Write;
 
-/// Value references of the variables FMI 3.0 adds after the table.
+/// Value references of the variables after the table (Model Exchange's
+/// states and derivatives, in FMI 2.0 too; FMI 3.0's event indicators and
+/// `time`): each is its 1-based position in `<ModelVariables>`.
 pub struct Layout {
     pub n_vars: u32,
     pub n_states: u32,
@@ -29,37 +32,17 @@ impl Layout {
         }
     }
     pub fn state(&self, k: usize) -> u32 {
-        self.n_vars + k as u32
+        FIRST_VR + self.n_vars + k as u32
     }
     pub fn derivative(&self, k: usize) -> u32 {
-        self.n_vars + self.n_states + k as u32
+        FIRST_VR + self.n_vars + self.n_states + k as u32
     }
     pub fn indicator(&self, k: usize) -> u32 {
-        self.n_vars + 2 * self.n_states + k as u32
+        FIRST_VR + self.n_vars + 2 * self.n_states + k as u32
     }
     pub fn time(&self) -> u32 {
-        self.n_vars + 2 * self.n_states + self.n_indicators
+        FIRST_VR + self.n_vars + 2 * self.n_states + self.n_indicators
     }
-}
-
-fn vr_of<M: Model>(name: &str) -> Option<u32> {
-    let l = Layout::of::<M>();
-    M::STATES
-        .iter()
-        .position(|s| s.name == name)
-        .map(|k| l.state(k))
-        .or_else(|| M::VARIABLES.iter().find(|v| v.name == name).map(|v| v.vr))
-}
-
-fn deps_attr(vrs: &mut Vec<u32>) -> String {
-    vrs.sort_unstable();
-    vrs.dedup();
-    let list: Vec<String> = vrs.iter().map(|v| v.to_string()).collect();
-    format!(
-        r#" dependencies="{}" dependenciesKind="{}""#,
-        list.join(" "),
-        vec!["dependent"; list.len()].join(" ")
-    )
 }
 
 fn variable(x: &mut String, v: &Var) {
@@ -173,40 +156,29 @@ pub fn model_description_fmi3<M: Model>() -> String {
     );
     let _ = writeln!(x, "  </ModelVariables>");
     let _ = writeln!(x, "  <ModelStructure>");
-    let states: Vec<u32> = (0..M::STATES.len()).map(|k| l.state(k)).collect();
-    for v in table.iter().filter(|v| v.causality == Causality::Output) {
-        let mut deps: Vec<u32> = v.depends_on.iter().filter_map(|n| vr_of::<M>(n)).collect();
-        deps.extend(&states);
+    for u in model_structure::outputs::<M>() {
         let _ = writeln!(
             x,
             r#"    <Output valueReference="{}"{}/>"#,
-            v.vr,
-            deps_attr(&mut deps)
+            u.vr,
+            deps_attr(&u.deps)
         );
     }
-    for (k, st) in M::STATES.iter().enumerate() {
-        let mut deps: Vec<u32> = st.depends_on.iter().filter_map(|n| vr_of::<M>(n)).collect();
+    for u in model_structure::derivatives::<M>() {
         let _ = writeln!(
             x,
             r#"    <ContinuousStateDerivative valueReference="{}"{}/>"#,
-            l.derivative(k),
-            deps_attr(&mut deps)
+            u.vr,
+            deps_attr(&u.deps)
         );
     }
-    let initial = table
-        .iter()
-        .filter(|v| {
-            matches!(
-                v.causality,
-                Causality::Output | Causality::CalculatedParameter
-            )
-        })
-        .map(|v| v.vr)
-        .chain((0..M::STATES.len()).flat_map(|k| [l.state(k), l.derivative(k)]));
-    let mut initial: Vec<u32> = initial.collect();
-    initial.sort_unstable();
-    for vr in initial {
-        let _ = writeln!(x, r#"    <InitialUnknown valueReference="{vr}"/>"#);
+    for u in model_structure::initial_unknowns::<M>() {
+        let _ = writeln!(
+            x,
+            r#"    <InitialUnknown valueReference="{}"{}/>"#,
+            u.vr,
+            deps_attr(&u.deps)
+        );
     }
     for k in 0..M::EVENT_INDICATORS.len() {
         let _ = writeln!(

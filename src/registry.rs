@@ -262,6 +262,8 @@ pub struct ModelEntry {
     pub states: &'static [crate::model::StateVar],
     /// The event indicators (Model Exchange), described.
     pub event_indicators: &'static [&'static str],
+    /// The largest stable explicit-Euler step (Model Exchange) [s].
+    pub euler_step_max: f64,
 }
 
 fn entry<M: Model>() -> ModelEntry {
@@ -278,6 +280,7 @@ fn entry<M: Model>() -> ModelEntry {
         interpolated_inputs: M::INTERPOLATED_INPUTS,
         states: M::STATES,
         event_indicators: M::EVENT_INDICATORS,
+        euler_step_max: M::EULER_STEP_MAX,
     }
 }
 

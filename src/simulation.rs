@@ -248,7 +248,7 @@ impl<M: Model> Simulation<M> {
 
     /// Which variables may be set in the current state (FMI 2.0 §2.2.7, §4.2.4).
     fn check_settable(&self, vr: u32, fname: &str) -> CallResult<()> {
-        let var = M::VARIABLES.get(vr as usize).ok_or_else(|| {
+        let var = crate::variables::var_of(M::VARIABLES, vr).ok_or_else(|| {
             if Self::me_variable(vr).is_some() {
                 CallError::new(format!(
                     "{fname}: value reference {vr} is a continuous state or its derivative: set states with fmi2SetContinuousStates"
@@ -285,7 +285,7 @@ impl<M: Model> Simulation<M> {
     /// A value reference after the table: (state index, is derivative).
     pub fn me_variable(vr: u32) -> Option<(usize, bool)> {
         let (n, k) = (M::VARIABLES.len(), M::STATES.len());
-        let i = (vr as usize).checked_sub(n)?;
+        let i = crate::variables::row(vr)?.checked_sub(n)?;
         (i < 2 * k).then(|| (i % k, i >= k))
     }
 
@@ -299,8 +299,7 @@ impl<M: Model> Simulation<M> {
                 )))
             };
         }
-        let var = M::VARIABLES
-            .get(vr as usize)
+        let var = crate::variables::var_of(M::VARIABLES, vr)
             .ok_or_else(|| CallError::new(format!("{fname}: unknown value reference {vr}")))?;
         if var.var_type() != ty {
             return Err(CallError::new(format!(
@@ -422,7 +421,7 @@ impl<M: Model> Simulation<M> {
             if !M::INTERPOLATED_INPUTS.contains(vr) {
                 let interpolated: Vec<&str> = M::INTERPOLATED_INPUTS
                     .iter()
-                    .filter_map(|r| M::VARIABLES.get(*r as usize))
+                    .filter_map(|r| crate::variables::var_of(M::VARIABLES, *r))
                     .map(|v| v.name)
                     .collect();
                 return Err(CallError::new(format!(
@@ -494,15 +493,30 @@ impl<M: Model> Simulation<M> {
         self.refresh_outputs();
         // the state vector and the derivatives once per call, only if asked for
         let me: Vec<(usize, bool)> = vrs.iter().filter_map(|v| Self::me_variable(*v)).collect();
-        let states = match (&self.model, me.iter().any(|(_, d)| !d)) {
+        // in Initialization Mode the states and derivatives are initial
+        // unknowns: those of the initial point for the current parameters
+        // and inputs (what fmi2ExitInitializationMode will start from)
+        let initial;
+        let model = match (&self.model, self.phase) {
+            (None, Phase::InitializationMode) if !me.is_empty() => {
+                initial = M::initialize(&self.store, self.start_time).ok();
+                initial.as_ref()
+            }
+            (m, _) => m.as_ref(),
+        };
+        let t = match self.phase {
+            Phase::InitializationMode => self.start_time,
+            _ => self.time,
+        };
+        let states = match (model, me.iter().any(|(_, d)| !d)) {
             (Some(m), true) => m.continuous_states(),
             _ => Vec::new(),
         };
-        let derivatives = match (&self.model, me.iter().any(|(_, d)| *d)) {
-            (Some(m), true) => m.derivatives(&self.store, self.time),
+        let derivatives = match (model, me.iter().any(|(_, d)| *d)) {
+            (Some(m), true) => m.derivatives(&self.store, t),
             _ => Vec::new(),
         };
-        // before initialisation the states are not computed yet: 0
+        // an initialisation that fails reads 0 (fmi2ExitInitializationMode reports why)
         Ok(vrs
             .iter()
             .map(|vr| match Self::me_variable(*vr) {
@@ -1078,8 +1092,9 @@ mod input_derivative_tests {
     fn vr<M: Model>(name: &str) -> u32 {
         M::VARIABLES
             .iter()
-            .position(|v| v.name == name)
-            .expect("variable") as u32
+            .find(|v| v.name == name)
+            .expect("variable")
+            .vr
     }
 
     #[test]

@@ -83,7 +83,9 @@ pub struct Var {
     /// Rerun entity path of the variable.
     pub entity: &'static str,
     /// Names of the inputs this output depends on directly within a
-    /// communication point (direct feedthrough, for `ModelStructure`).
+    /// communication point (direct feedthrough, for `ModelStructure`); for
+    /// a calculated parameter, the inputs it is computed from at
+    /// initialisation (`<InitialUnknowns>`, `model_structure`).
     pub depends_on: &'static [&'static str],
 }
 
@@ -211,19 +213,25 @@ macro_rules! variable_table {
         }
     };
     ($(#[$m:meta])* $enum:ident, $table:ident;
-     $( $id:ident { $($field:ident : $val:expr),* $(,)? } ),* $(,)?) => {
+     $id0:ident { $($field0:ident : $val0:expr),* $(,)? }
+     $(, $id:ident { $($field:ident : $val:expr),* $(,)? } )* $(,)?) => {
         $(#[$m])*
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]
         #[repr(u32)]
         #[allow(non_camel_case_types)]
-        pub enum $enum { $($id),* }
+        pub enum $enum { $id0 = $crate::variables::FIRST_VR, $($id),* }
         impl From<$enum> for u32 {
             fn from(v: $enum) -> u32 {
                 v as u32
             }
         }
-        /// The model's variable table (row index = value reference).
+        /// The model's variable table (row `i` has value reference `FIRST_VR + i`).
         pub const $table: &[$crate::variables::Var] = &[
+            $crate::variables::Var {
+                vr: $enum::$id0 as u32,
+                $($field0: $val0,)*
+                ..$crate::variables::Var::DEFAULT
+            },
             $( $crate::variables::Var {
                 vr: $enum::$id as u32,
                 $($field: $val,)*
@@ -233,7 +241,28 @@ macro_rules! variable_table {
     };
 }
 
-/// Values of all variables of one instance, indexed by value reference.
+/// Value reference of row 0 of every variable table; row `i` has
+/// `FIRST_VR + i`, and Model Exchange's states, derivatives, event
+/// indicators and FMI 3.0's `time` follow the table. So a value reference
+/// is the variable's 1-based position in `<ModelVariables>`, in FMI 2.0
+/// (where it equals the `index` that `dependencies` use) and FMI 3.0 alike:
+/// a host that reads FMI 3.0 `dependencies` as FMI 2.0 indices resolves
+/// them to the same variables (docs/model_exchange.md, "Value references").
+pub const FIRST_VR: u32 = 1;
+
+/// Row of value reference `vr` in a table (`None` below `FIRST_VR`).
+#[inline]
+pub fn row(vr: u32) -> Option<usize> {
+    vr.checked_sub(FIRST_VR).map(|r| r as usize)
+}
+
+/// The row of `table` with value reference `vr`.
+#[inline]
+pub fn var_of(table: &[Var], vr: u32) -> Option<&Var> {
+    table.get(row(vr)?)
+}
+
+/// Values of all variables of one instance, indexed by row (value reference - FIRST_VR).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Store {
     values: Vec<Value>,
@@ -262,7 +291,7 @@ impl Store {
     /// Real value of row `vr` (0.0 for a non-real row, which a table test rules out).
     #[inline]
     pub fn real(&self, vr: u32) -> f64 {
-        match self.values.get(vr as usize) {
+        match row(vr).and_then(|r| self.values.get(r)) {
             Some(Value::Real(v)) => *v,
             _ => 0.0,
         }
@@ -270,14 +299,14 @@ impl Store {
 
     #[inline]
     pub fn set_real(&mut self, vr: u32, v: f64) {
-        if let Some(slot) = self.values.get_mut(vr as usize) {
+        if let Some(slot) = row(vr).and_then(|r| self.values.get_mut(r)) {
             *slot = Value::Real(v);
         }
     }
 
     /// The host's time derivative of input `vr` for this step, if it gave one.
     pub fn derivative(&self, vr: u32) -> Option<f64> {
-        self.derivatives.get(vr as usize).copied().flatten()
+        row(vr).and_then(|r| self.derivatives.get(r).copied().flatten())
     }
 
     /// Rate of input `vr` over the step starting at `t`: the host's derivative
@@ -292,42 +321,45 @@ impl Store {
     }
 
     pub fn set_derivative(&mut self, vr: u32, d: Option<f64>) {
-        if let Some(slot) = self.derivatives.get_mut(vr as usize) {
+        if let Some(slot) = row(vr).and_then(|r| self.derivatives.get_mut(r)) {
             *slot = d;
         }
     }
 
     pub fn boolean(&self, vr: u32) -> bool {
-        matches!(self.values.get(vr as usize), Some(Value::Bool(true)))
+        matches!(
+            row(vr).and_then(|r| self.values.get(r)),
+            Some(Value::Bool(true))
+        )
     }
 
     pub fn set_boolean(&mut self, vr: u32, v: bool) {
-        if let Some(slot) = self.values.get_mut(vr as usize) {
+        if let Some(slot) = row(vr).and_then(|r| self.values.get_mut(r)) {
             *slot = Value::Bool(v);
         }
     }
 
     pub fn string(&self, vr: u32) -> &str {
-        match self.values.get(vr as usize) {
+        match row(vr).and_then(|r| self.values.get(r)) {
             Some(Value::Str(s)) => s,
             _ => "",
         }
     }
 
     pub fn set_string(&mut self, vr: u32, v: &str) {
-        if let Some(slot) = self.values.get_mut(vr as usize) {
+        if let Some(slot) = row(vr).and_then(|r| self.values.get_mut(r)) {
             *slot = Value::Str(v.to_string());
         }
     }
 
     /// Row `vr`'s value and input derivative, to put back with [`Store::restore`].
     pub fn saved(&self, vr: u32) -> Option<(Value, Option<f64>)> {
-        let v = self.values.get(vr as usize)?.clone();
+        let v = self.values.get(row(vr)?)?.clone();
         Some((v, self.derivative(vr)))
     }
 
     pub fn restore(&mut self, vr: u32, (v, d): (Value, Option<f64>)) {
-        if let Some(slot) = self.values.get_mut(vr as usize) {
+        if let Some(slot) = row(vr).and_then(|r| self.values.get_mut(r)) {
             *slot = v;
         }
         self.set_derivative(vr, d);
@@ -377,6 +409,7 @@ mod tests {
 
     const T: &[Var] = &[Var {
         name: "u",
+        vr: FIRST_VR,
         causality: Causality::Input,
         ..Var::DEFAULT
     }];
@@ -384,13 +417,13 @@ mod tests {
     #[test]
     fn input_rate_prefers_the_host_derivative_then_the_slope_then_holds() {
         let mut s = Store::new(T);
-        s.set_real(0, 3.0);
-        assert_eq!(s.input_rate(0, Some((1.0, 1.0)), 2.0, true), 2.0);
-        assert_eq!(s.input_rate(0, Some((1.0, 1.0)), 2.0, false), 0.0);
-        assert_eq!(s.input_rate(0, None, 2.0, true), 0.0);
+        s.set_real(FIRST_VR, 3.0);
+        assert_eq!(s.input_rate(FIRST_VR, Some((1.0, 1.0)), 2.0, true), 2.0);
+        assert_eq!(s.input_rate(FIRST_VR, Some((1.0, 1.0)), 2.0, false), 0.0);
+        assert_eq!(s.input_rate(FIRST_VR, None, 2.0, true), 0.0);
         // after a rewind (t before the previous point) the slope is not used
-        assert_eq!(s.input_rate(0, Some((3.0, 1.0)), 2.0, true), 0.0);
-        s.set_derivative(0, Some(-5.0));
-        assert_eq!(s.input_rate(0, Some((1.0, 1.0)), 2.0, true), -5.0);
+        assert_eq!(s.input_rate(FIRST_VR, Some((3.0, 1.0)), 2.0, true), 0.0);
+        s.set_derivative(FIRST_VR, Some(-5.0));
+        assert_eq!(s.input_rate(FIRST_VR, Some((1.0, 1.0)), 2.0, true), -5.0);
     }
 }

@@ -42,6 +42,61 @@ fn checked_in_fmi3_xml_matches_the_generated_one() {
     }
 }
 
+/// The value references of `<ModelVariables>` in document order.
+fn value_references(xml: &str) -> Vec<u32> {
+    let body = xml
+        .split("<ModelVariables>")
+        .nth(1)
+        .and_then(|s| s.split("</ModelVariables>").next())
+        .expect("ModelVariables");
+    body.split("valueReference=\"")
+        .skip(1)
+        .map(|s| {
+            s.split('"')
+                .next()
+                .and_then(|n| n.parse().ok())
+                .expect("a number")
+        })
+        .collect()
+}
+
+#[test]
+fn value_references_are_the_one_based_positions_in_both_standards() {
+    // what makes FMI 3.0 `dependencies` (value references) and a host that
+    // reads them as FMI 2.0 indices (1-based positions) agree, and the FMI
+    // 2.0 `index` equal the value reference
+    for m in models() {
+        for xml in [(m.model_description)(), (m.model_description_fmi3)()] {
+            let vrs = value_references(&xml);
+            assert!(vrs.len() > m.variables.len(), "{}", m.name);
+            for (i, vr) in vrs.iter().enumerate() {
+                assert_eq!(
+                    *vr as usize,
+                    i + 1,
+                    "{}: variable {} has valueReference {vr}",
+                    m.name,
+                    i + 1
+                );
+            }
+        }
+        // FMI 2.0's index comments say the same
+        let xml2 = (m.model_description)();
+        for (i, vr) in value_references(&xml2).iter().enumerate() {
+            assert!(
+                xml2.contains(&format!("<!-- index {} -->", vr)),
+                "{}: index {}",
+                m.name,
+                i + 1
+            );
+        }
+        // FMI 3.0: time is the last, the only independent variable
+        let xml3 = (m.model_description_fmi3)();
+        assert_eq!(xml3.matches("causality=\"independent\"").count(), 1);
+        let last = xml3.split("<Float64 ").last().unwrap_or("");
+        assert!(last.starts_with("name=\"time\""), "{}", m.name);
+    }
+}
+
 #[test]
 fn tables_are_consistent() {
     for m in models() {
@@ -49,7 +104,13 @@ fn tables_are_consistent() {
         let mut names = HashSet::new();
         let mut entities = HashSet::new();
         for (i, v) in t.iter().enumerate() {
-            assert_eq!(v.vr as usize, i, "{}: row {i} has vr {}", m.name, v.vr);
+            assert_eq!(
+                v.vr as usize,
+                i + hydroservo::variables::FIRST_VR as usize,
+                "{}: row {i} has vr {}",
+                m.name,
+                v.vr
+            );
             assert!(
                 names.insert(v.name),
                 "{}: duplicate name {}",
@@ -202,12 +263,12 @@ fn xml_declares_units_display_units_and_exact_structure() {
             assert!(xml.contains(&format!(
                 "name=\"{}\" valueReference=\"{}\"",
                 st.name,
-                n + j
+                n + j + 1
             )));
             assert!(xml.contains(&format!(
                 "name=\"der({})\" valueReference=\"{}\"",
                 st.name,
-                n + k + j
+                n + k + j + 1
             )));
             assert!(xml.contains(&format!("<Real derivative=\"{}\"/>", n + j + 1)));
         }

@@ -200,7 +200,7 @@ pub unsafe extern "C" fn fmi2SetReal(
                     .iter()
                     .zip(values)
                     .map(|(v, x)| {
-                        let name = vars.get(*v as usize).map_or("?", |w| w.name);
+                        let name = crate::variables::var_of(vars, *v).map_or("?", |w| w.name);
                         format!("{name} = {x}")
                     })
                     .collect();

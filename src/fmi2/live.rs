@@ -122,7 +122,7 @@ pub mod tests {
     #[test]
     fn after_a_panic_only_free_instance_is_allowed() {
         let c = instantiate();
-        let vr = [0u32];
+        let vr = [crate::variables::FIRST_VR];
         let mut x = [0.0];
         // SAFETY: c is live until fmi2FreeInstance
         unsafe {

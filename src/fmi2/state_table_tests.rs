@@ -414,7 +414,9 @@ fn a_failed_step_leaves_an_error_state_that_a_state_restore_or_a_reset_recovers(
     for entry in registry::models() {
         let model = entry.name;
         let c = instance_in(model, Phase::StepComplete);
-        let out = [0u32, 1, 2];
+        // the first three rows of the table
+        let f = crate::variables::FIRST_VR;
+        let out = [f, f + 1, f + 2];
         let h = 1e-3;
         // SAFETY: c is live until the end of the block
         unsafe {

@@ -11,6 +11,7 @@ use crate::fmi2::get_set::{get_strings, set_strings};
 use crate::fmi2::instance::Instance;
 use crate::fmi2::types::FMI2_OK;
 use crate::simulation::CallError;
+use crate::variables::FIRST_VR;
 use libc::size_t;
 
 fn scalars(fname: &str, nvr: size_t, n: size_t) -> Result<(), CallError> {
@@ -26,7 +27,7 @@ fn scalars(fname: &str, nvr: size_t, n: size_t) -> Result<(), CallError> {
 /// The Float64 values of `vrs`: table variables, states and derivatives
 /// through the slave, then the event indicators and time.
 fn get_float64(inst: &mut Instance, vrs: &[u32]) -> Result<Vec<f64>, CallError> {
-    let n = (inst.slave.variables().len() + 2 * inst.slave.n_states()) as u32;
+    let n = FIRST_VR + (inst.slave.variables().len() + 2 * inst.slave.n_states()) as u32;
     let nz = inst.slave.n_event_indicators() as u32;
     let time_vr = n + nz;
     let (plain, extra): (Vec<u32>, Vec<u32>) = vrs.iter().partition(|v| **v < n);

@@ -6,10 +6,11 @@
 
 use super::{Phase, Simulation};
 use crate::model::Model;
+use crate::model_description3::Layout;
 use crate::models::feed_axis::{FeedAxis, FA};
 use crate::models::hydrostatic_guide::{HydrostaticGuide, G};
 use crate::models::servo_valve::{ServoValve, V};
-use crate::variables::{Causality, VarType};
+use crate::variables::{var_of, Causality, VarType, FIRST_VR};
 
 /// A value's typical magnitude by its unit: the scale of a perturbation.
 fn unit_scale(unit: &str) -> f64 {
@@ -38,10 +39,11 @@ fn check_against_central_differences<M: Model>(sim: &Simulation<M>, label: &str)
     let t = sim.time();
     let n = M::VARIABLES.len();
     let k = M::STATES.len();
+    let l = Layout::of::<M>();
     let x0 = m.continuous_states();
     let mut knowns: Vec<Column> = (0..k)
         .map(|j| Column {
-            vr: (n + j) as u32,
+            vr: l.state(j),
             scale: M::STATES[j].nominal.max(x0[j].abs()),
             state: Some(j),
         })
@@ -61,7 +63,7 @@ fn check_against_central_differences<M: Model>(sim: &Simulation<M>, label: &str)
         .map(|v| v.vr)
         .collect();
     let unknowns: Vec<u32> = (0..k)
-        .map(|j| (n + k + j) as u32)
+        .map(|j| l.derivative(j))
         .chain(outputs.iter().copied())
         .collect();
     // f64 evaluation of every unknown at a perturbed point
@@ -79,8 +81,8 @@ fn check_against_central_differences<M: Model>(sim: &Simulation<M>, label: &str)
             _ => store.real(vr),
         };
         let der = m.derivatives_in(store, t, &x, &input);
-        let mut out = vec![f64::NAN; n];
-        m.outputs_in(store, t, &x, &input, &mut |vr, v| out[vr as usize] = v);
+        let mut out = vec![f64::NAN; n + FIRST_VR as usize];
+        m.outputs_in(store, t, &x, &input, &mut |vr, v| out[vr as usize] = v); // indexed by vr
         der.into_iter()
             .chain(outputs.iter().map(|vr| out[*vr as usize]))
             .collect()
@@ -150,23 +152,24 @@ fn check_against_central_differences<M: Model>(sim: &Simulation<M>, label: &str)
 /// declares them (Derivatives from the state table; Outputs: their direct
 /// feedthrough plus every state).
 fn declared_dependencies<M: Model>(vr: u32) -> Vec<u32> {
-    let n = M::VARIABLES.len();
     let k = M::STATES.len();
+    let l = Layout::of::<M>();
     let vr_of = |name: &str| {
         M::STATES
             .iter()
             .position(|s| s.name == name)
-            .map(|j| (n + j) as u32)
+            .map(|j| l.state(j))
             .or_else(|| M::VARIABLES.iter().find(|v| v.name == name).map(|v| v.vr))
             .expect("a declared dependency names a state or a variable")
     };
     match Simulation::<M>::me_variable(vr) {
         Some((j, true)) => M::STATES[j].depends_on.iter().map(|d| vr_of(d)).collect(),
-        _ => M::VARIABLES[vr as usize]
+        _ => var_of(M::VARIABLES, vr)
+            .expect("an output")
             .depends_on
             .iter()
             .map(|d| vr_of(d))
-            .chain((0..k).map(|j| (n + j) as u32))
+            .chain((0..k).map(|j| l.state(j)))
             .collect(),
     }
 }

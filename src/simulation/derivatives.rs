@@ -33,8 +33,7 @@ impl<M: Model> Simulation<M> {
         match Self::me_variable(vr) {
             Some((k, false)) => M::STATES[k].name.to_string(),
             Some((k, true)) => format!("der({})", M::STATES[k].name),
-            None => M::VARIABLES
-                .get(vr as usize)
+            None => crate::variables::var_of(M::VARIABLES, vr)
                 .map_or_else(|| "unknown".to_string(), |v| v.name.to_string()),
         }
     }
@@ -43,7 +42,7 @@ impl<M: Model> Simulation<M> {
         if let Some((k, true)) = Self::me_variable(vr) {
             return Ok(Unknown::Derivative(k));
         }
-        match M::VARIABLES.get(vr as usize) {
+        match crate::variables::var_of(M::VARIABLES, vr) {
             Some(v) if v.causality == Causality::Output && v.var_type() == VarType::Real => {
                 Ok(Unknown::Output(vr))
             }
@@ -58,7 +57,7 @@ impl<M: Model> Simulation<M> {
         if let Some((k, false)) = Self::me_variable(vr) {
             return Ok(Known::State(k));
         }
-        match M::VARIABLES.get(vr as usize) {
+        match crate::variables::var_of(M::VARIABLES, vr) {
             Some(v) if v.causality == Causality::Input && v.var_type() == VarType::Real => {
                 Ok(Known::Input(vr))
             }
@@ -152,7 +151,7 @@ impl<M: Model> Simulation<M> {
         let mut outputs = vec![None; M::VARIABLES.len()];
         if unknown.iter().any(|u| matches!(u, Unknown::Output(_))) {
             model.outputs_in(store, t, &x, &input, &mut |vr, v| {
-                if let Some(slot) = outputs.get_mut(vr as usize) {
+                if let Some(slot) = crate::variables::row(vr).and_then(|r| outputs.get_mut(r)) {
                     *slot = Some(v.eps[0]);
                 }
             });
@@ -161,7 +160,9 @@ impl<M: Model> Simulation<M> {
         for (u, vr) in unknown.iter().zip(unknowns) {
             let d = match *u {
                 Unknown::Derivative(k) => der.get(k).map(|d| d.eps[0]),
-                Unknown::Output(vr) => outputs.get(vr as usize).copied().flatten(),
+                Unknown::Output(vr) => {
+                    crate::variables::row(vr).and_then(|r| outputs.get(r).copied().flatten())
+                }
             };
             match d {
                 Some(d) if d.is_finite() => result.push(d),

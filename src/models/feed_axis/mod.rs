@@ -43,6 +43,7 @@ pub const STATES: [StateVar; N] = [
         unit: "m",
         nominal: 1e-3,
         depends_on: &["state.v"],
+        initial_depends_on: &[],
     },
     StateVar {
         name: "state.v",
@@ -50,6 +51,7 @@ pub const STATES: [StateVar; N] = [
         unit: "m/s",
         nominal: 1e-3,
         depends_on: &["state.x", "state.v", "state.p_A", "state.p_B", "F_cut"],
+        initial_depends_on: &[],
     },
     StateVar {
         name: "state.p_A",
@@ -57,6 +59,7 @@ pub const STATES: [StateVar; N] = [
         unit: "Pa",
         nominal: 1e5,
         depends_on: &["state.x", "state.v", "state.p_A", "state.p_B", "Q_A"],
+        initial_depends_on: &["F_cut"],
     },
     StateVar {
         name: "state.p_B",
@@ -64,6 +67,7 @@ pub const STATES: [StateVar; N] = [
         unit: "Pa",
         nominal: 1e5,
         depends_on: &["state.x", "state.v", "state.p_A", "state.p_B", "Q_B"],
+        initial_depends_on: &["F_cut"],
     },
 ];
 const STATE_SCALE: [f64; N] = crate::model::nominals(&STATES);
@@ -237,6 +241,7 @@ impl Model for FeedAxis {
     // the position command: `reference` uses its rate
     const INTERPOLATED_INPUTS: &'static [u32] = &[FA::x_cmd as u32];
     const DOC_HTML: &'static str = include_str!("doc.html");
+    const EULER_STEP_MAX: f64 = 8.5e-4;
 
     fn doc_generated() -> String {
         let p = AxisParams::from_store(&Store::new(VARIABLES));

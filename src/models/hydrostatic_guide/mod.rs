@@ -34,6 +34,7 @@ pub const STATES: [StateVar; N] = [
         unit: "m",
         nominal: 1e-5,
         depends_on: &["state.v_table"],
+        initial_depends_on: &["z_ref", "w_guide", "F_ext", "x_cam", "p_S", "x_table"],
     },
     StateVar {
         name: "state.v_table",
@@ -50,6 +51,7 @@ pub const STATES: [StateVar; N] = [
             "p_S",
             "F_ext",
         ],
+        initial_depends_on: &[],
     },
     StateVar {
         name: "state.y",
@@ -57,6 +59,7 @@ pub const STATES: [StateVar; N] = [
         unit: "m",
         nominal: 1e-4,
         depends_on: &["state.v_spool"],
+        initial_depends_on: &["z_ref", "w_guide", "F_ext", "x_cam", "p_S", "x_table"],
     },
     StateVar {
         name: "state.v_spool",
@@ -73,6 +76,7 @@ pub const STATES: [StateVar; N] = [
             "x_cam",
             "p_S",
         ],
+        initial_depends_on: &[],
     },
     StateVar {
         name: "state.P_2",
@@ -88,6 +92,7 @@ pub const STATES: [StateVar; N] = [
             "x_cam",
             "p_S",
         ],
+        initial_depends_on: &["z_ref", "w_guide", "F_ext", "x_cam", "p_S", "x_table"],
     },
     StateVar {
         name: "state.P_2b",
@@ -96,6 +101,7 @@ pub const STATES: [StateVar; N] = [
         unit: "Pa",
         nominal: 1e5,
         depends_on: &["state.v_spool", "state.P_2", "state.P_2b", "p_S"],
+        initial_depends_on: &["p_S"],
     },
     StateVar {
         name: "state.P_3",
@@ -111,6 +117,7 @@ pub const STATES: [StateVar; N] = [
             "x_table",
             "p_S",
         ],
+        initial_depends_on: &["z_ref", "w_guide", "F_ext", "x_cam", "p_S", "x_table"],
     },
 ];
 const STATE_SCALE: [f64; N] = crate::model::nominals(&STATES);
@@ -385,6 +392,7 @@ impl Model for HydrostaticGuide {
     // the guide's waviness and the table position it is looked up at
     const INTERPOLATED_INPUTS: &'static [u32] = &[G::w_guide as u32, G::x_table as u32];
     const DOC_HTML: &'static str = include_str!("doc.html");
+    const EULER_STEP_MAX: f64 = 1.4e-5;
 
     fn doc_generated() -> String {
         match GuideParams::from_store(&Store::new(VARIABLES)) {

@@ -38,6 +38,7 @@ pub const STATES: [StateVar; N] = [
         unit: "rad",
         nominal: 1e-3,
         depends_on: &["state.omega"],
+        initial_depends_on: &["i_diff"],
     },
     StateVar {
         name: "state.omega",
@@ -45,6 +46,7 @@ pub const STATES: [StateVar; N] = [
         unit: "rad/s",
         nominal: 1.0,
         depends_on: &["state.theta", "state.omega", "state.i_m"],
+        initial_depends_on: &[],
     },
     StateVar {
         name: "state.y",
@@ -52,6 +54,7 @@ pub const STATES: [StateVar; N] = [
         unit: "m",
         nominal: 1e-4,
         depends_on: &["state.v"],
+        initial_depends_on: &["i_diff"],
     },
     StateVar {
         name: "state.v",
@@ -67,6 +70,7 @@ pub const STATES: [StateVar; N] = [
             "p_S",
             "p_T",
         ],
+        initial_depends_on: &[],
     },
     StateVar {
         name: "state.i_m",
@@ -74,6 +78,7 @@ pub const STATES: [StateVar; N] = [
         unit: "A",
         nominal: 1e-2,
         depends_on: &["state.i_m", "i_diff"],
+        initial_depends_on: &["i_diff"],
     },
     StateVar {
         name: "state.p_0",
@@ -88,6 +93,7 @@ pub const STATES: [StateVar; N] = [
             "p_S",
             "p_T",
         ],
+        initial_depends_on: &["i_diff", "p_S", "p_T"],
     },
     StateVar {
         name: "state.p_0r",
@@ -103,6 +109,7 @@ pub const STATES: [StateVar; N] = [
             "p_S",
             "p_T",
         ],
+        initial_depends_on: &["i_diff", "p_S", "p_T"],
     },
 ];
 const STATE_SCALE: [f64; N] = crate::model::nominals(&STATES);
@@ -409,6 +416,7 @@ impl Model for ServoValve {
     const STOP_TIME: f64 = 1.0;
     const STEP_SIZE: f64 = 1e-3;
     const DOC_HTML: &'static str = include_str!("doc.html");
+    const EULER_STEP_MAX: f64 = 2.3e-5;
 
     fn initialize(store: &Store, start_time: f64) -> Result<Self, String> {
         let params = ValveParams::from_store(store);

@@ -1,0 +1,89 @@
+"""Runs one co-simulation engine in this (child) process, so that the test
+reads the engine's own console lines (OMSimulator's `info:`/`warning:`/
+`error:`, ecos's spdlog lines) apart from its results.
+
+    python engine_run.py oms-fmu  FMU SYSTEM_TYPE STOP STEP STEPS_JSON OUTPUTS_JSON OUT.npz
+    python engine_run.py oms-ssp  SSP STOP OUT.npz
+    python engine_run.py ecos-ssp SSP STOP OUT.npz
+
+SYSTEM_TYPE: 1 = weakly coupled (co-simulation, OMSimulator's master),
+2 = strongly coupled (model exchange, OMSimulator's CVODE). STEPS_JSON:
+[[t, variable, value], ...] set between two stepUntil calls at t (after
+initialisation). The results go to OUT.npz; the engine's lines to stdout.
+"""
+
+import json
+import pathlib
+import sys
+import tempfile
+
+import numpy as np
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "scripts"))
+
+
+def oms_fmu(fmu, system_type, stop, step, steps, outputs, out):
+    from OMSimulator import Capi
+    from OMSimulator.capi import Status
+
+    import nc_axis_omsimulator
+
+    def ok(r, what):
+        status = r[-1] if isinstance(r, tuple) else r
+        if status not in (Status.ok, Status.warning):
+            sys.exit(f"engine_run: OMSimulator {what} returned {status}")
+
+    tmp = pathlib.Path(tempfile.mkdtemp(prefix="oms_fmu_"))
+    Capi.setTempDirectory(str(tmp))
+    ok(Capi.newModel("m"), "newModel")
+    ok(Capi.addSystem("m.root", system_type), "addSystem")
+    ok(Capi.addSubModel("m.root.c", fmu), "addSubModel")
+    ok(Capi.setStopTime("m", stop), "setStopTime")
+    if system_type == 1:
+        ok(Capi.setFixedStepSize("m.root", step), "setFixedStepSize")
+    else:
+        # a small maximum step: an input set between two stepUntil calls
+        # takes effect without a solver restart
+        ok(Capi.setVariableStepSize("m.root", 1e-6, 1e-12, step / 10), "setVariableStepSize")
+        ok(Capi.setTolerance("m.root", 1e-8), "setTolerance")
+    ok(Capi.setLoggingInterval("m", step), "setLoggingInterval")
+    ok(Capi.setResultFile("m", str(tmp / "res.csv")), "setResultFile")
+    ok(Capi.instantiate("m"), "instantiate")
+    ok(Capi.initialize("m"), "initialize")
+    for t, name, value in steps:
+        ok(Capi.stepUntil("m", t), "stepUntil")
+        ok(Capi.setReal(f"m.root.c.{name}", value), "setReal")
+    ok(Capi.stepUntil("m", stop), "stepUntil")
+    ok(Capi.terminate("m"), "terminate")
+    ok(Capi.delete("m"), "delete")
+    table = nc_axis_omsimulator.read_csv(tmp / "res.csv")
+    np.savez(out, time=table["time"], **{v: table[f"m.root.c.{v}"] for v in outputs})
+
+
+def oms_ssp(ssp, stop, out):
+    import nc_axis_omsimulator
+
+    r = nc_axis_omsimulator.run(1e-3, stop, ssp)
+    np.savez(out, **r)
+
+
+def ecos_ssp(ssp, stop, out):
+    import nc_axis_ecos
+
+    r = nc_axis_ecos.run(stop=stop, ssp=ssp)
+    np.savez(out, **r)
+
+
+if __name__ == "__main__":
+    cmd, args = sys.argv[1], sys.argv[2:]
+    if cmd == "oms-fmu":
+        fmu, st, stop, step, steps, outputs, out = args
+        oms_fmu(fmu, int(st), float(stop), float(step), json.loads(steps), json.loads(outputs), out)
+    elif cmd == "oms-ssp":
+        oms_ssp(args[0], float(args[1]), args[2])
+    elif cmd == "ecos-ssp":
+        ecos_ssp(args[0], float(args[1]), args[2])
+    else:
+        sys.exit(f"engine_run: unknown command {cmd!r} (oms-fmu, oms-ssp, ecos-ssp)")
+    sys.stdout.flush()
