@@ -47,7 +47,6 @@ def run(h=1e-3, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS):
     """Simulate NCAxis.ssp in OMSimulator; returns {"t": ..., key: array}
     like nc_axis_fmpy.run, without the initial point (t = h, 2h, ..., stop)."""
     from OMSimulator import SSP as OmsSSP
-    from OMSimulator.capi import Status
 
     system = ssp_system.load(ssp)
     tmp = pathlib.Path(tempfile.mkdtemp(prefix="oms_"))
@@ -65,12 +64,11 @@ def run(h=1e-3, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS):
             comp, var = system.target(key)
             setter = {"Real": model.setReal, "Integer": model.setInteger,
                       "Boolean": model.setBoolean, "String": model.setString}[var.type]
-            setter(f"model.root.{comp}.{var.name}", value)
-        for step in (model.initialize, model.simulate, model.terminate):
-            status = step()
-            status = status[-1] if isinstance(status, tuple) else status
-            if status not in (Status.ok, Status.warning):
-                raise RuntimeError(f"OMSimulator {step.__name__} failed on {ssp}: {status}")
+            setter(f"{model.modelName}.{system.name}.{comp}.{var.name}", value)
+        # (each call raises RuntimeError with OMSimulator's status on failure)
+        model.initialize()
+        model.simulate()
+        model.terminate()
         model.delete()
         table = read_csv(result)
     finally:
@@ -79,9 +77,10 @@ def run(h=1e-3, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS):
     keep = t > h / 2
     res = {"t": t[keep]}
     for key, comp, var in outputs:
-        col = f"model.root.{comp}.{var}"
-        if col not in table:
-            raise RuntimeError(f"OMSimulator's result has no column {col}")
+        # columns are <system>.<component>.<variable>
+        col = next((c for c in table if c.endswith(f".{comp}.{var}")), None)
+        if col is None:
+            raise RuntimeError(f"OMSimulator's result has no column for {comp}.{var}")
         res[key] = table[col][keep]
     return res
 

@@ -24,11 +24,12 @@ declare -A why=(
     [libc6-dev]="C headers for the C host test (tests/c/host.c)"
     [valgrind]="memcheck of the C host session (tests/python/test_c_host.py)"
     [chromium]="headless screenshots of the HTML test reports (tests/python/test_reports.py)"
+    [libtbb12]="the native library of ecos (ecospy, tests/python/test_engines.py)"
 )
 PY=${PYTHON:-python3}
 need=()
 if command -v dpkg >/dev/null 2>&1; then
-    for p in mesa-vulkan-drivers libc6-dev valgrind chromium; do
+    for p in mesa-vulkan-drivers libc6-dev valgrind chromium libtbb12; do
         dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
     done
     "$PY" -c 'import ensurepip' >/dev/null 2>&1 || need+=(python3-venv)
@@ -59,6 +60,16 @@ if [ ! -x .venv/bin/python ]; then
     "$PY" -m venv .venv
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.txt
+# OpenModelica's OMSimulator: PyPI's package downloads its binary at install
+# time from a server these machines cannot reach; a wheel of it sits in
+# ../shared/engines/ on the development and CI machines (not in a user's clone)
+oms_wheel=$(ls ../shared/engines/omsimulator-*.whl 2>/dev/null | head -n 1 || true)
+if [ -n "$oms_wheel" ]; then
+    .venv/bin/python -c 'import OMSimulator' >/dev/null 2>&1 \
+        || .venv/bin/python -m pip install -q --disable-pip-version-check "$oms_wheel"
+elif ! .venv/bin/python -c 'import OMSimulator' >/dev/null 2>&1; then
+    echo "test.sh: OMSimulator not installed (no ../shared/engines/omsimulator-*.whl): its tests in tests/python/test_engines.py are skipped"
+fi
 .venv/bin/rerun analytics disable >/dev/null 2>&1 || true
 
 # ------------------------------------------------------------ checks

@@ -27,10 +27,8 @@ def oms_fmu(fmu, system_type, stop, step, steps, outputs, out):
     from OMSimulator import Capi
     from OMSimulator.capi import Status
 
-    import nc_axis_omsimulator
-
     def ok(r, what):
-        status = r[-1] if isinstance(r, tuple) else r
+        status = r[-1] if isinstance(r, (tuple, list)) else r
         if status not in (Status.ok, Status.warning):
             sys.exit(f"engine_run: OMSimulator {what} returned {status}")
 
@@ -47,18 +45,36 @@ def oms_fmu(fmu, system_type, stop, step, steps, outputs, out):
         # takes effect without a solver restart
         ok(Capi.setVariableStepSize("m.root", 1e-6, 1e-12, step / 10), "setVariableStepSize")
         ok(Capi.setTolerance("m.root", 1e-8), "setTolerance")
-    ok(Capi.setLoggingInterval("m", step), "setLoggingInterval")
-    ok(Capi.setResultFile("m", str(tmp / "res.csv")), "setResultFile")
+    ok(Capi.setResultFile("m", ""), "setResultFile")
     ok(Capi.instantiate("m"), "instantiate")
     ok(Capi.initialize("m"), "initialize")
-    for t, name, value in steps:
+    # read back at every communication point with getReal (the CSV of a
+    # strongly coupled system has rows at the solver's own steps)
+    n = int(round(stop / step))
+    todo = sorted(steps)
+    times, values = [], []
+
+    def sample(t):
+        row = []
+        for v in outputs:
+            r = Capi.getReal(f"m.root.c.{v}")
+            ok(r, "getReal")
+            row.append(r[0])
+        times.append(t)
+        values.append(row)
+
+    sample(0.0)
+    for k in range(1, n + 1):
+        t = k * step
         ok(Capi.stepUntil("m", t), "stepUntil")
-        ok(Capi.setReal(f"m.root.c.{name}", value), "setReal")
-    ok(Capi.stepUntil("m", stop), "stepUntil")
+        while todo and todo[0][0] <= t + step / 2:
+            _, name, value = todo.pop(0)
+            ok(Capi.setReal(f"m.root.c.{name}", value), "setReal")
+        sample(t)
     ok(Capi.terminate("m"), "terminate")
     ok(Capi.delete("m"), "delete")
-    table = nc_axis_omsimulator.read_csv(tmp / "res.csv")
-    np.savez(out, time=table["time"], **{v: table[f"m.root.c.{v}"] for v in outputs})
+    values = np.array(values)
+    np.savez(out, time=np.array(times), **{v: values[:, j] for j, v in enumerate(outputs)})
 
 
 def oms_ssp(ssp, stop, out):

@@ -1,0 +1,230 @@
+"""The six archives and NCAxis.ssp in the engines engineers use beside fmpy:
+OpenModelica's OMSimulator (co-simulation on its weakly coupled master,
+model exchange on its CVODE) and Vico's ecos (the SSP).
+
+Every engine runs in a child process (tests/python/engine_run.py); its own
+console lines are read, and a warning or error line fails the test. Inputs
+are stepped after initialisation (a start value is "it has always been so":
+the FMU would start in that input's equilibrium).
+
+OMSimulator is installed into .venv by scripts/test.sh from the wheel in
+../shared/engines/ when that file exists; where it does not (a user's clone)
+its tests are skipped, and test.sh says so once.
+"""
+
+import json
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import FMU_DIR, REPO
+
+sys.path.insert(0, str(REPO / "scripts"))
+import nc_axis_fmpy  # noqa: E402
+
+ENGINE = REPO / "tests" / "python" / "engine_run.py"
+SSP = FMU_DIR / "NCAxis.ssp"
+
+
+def have(module):
+    try:
+        __import__(module)
+        return True
+    except ImportError:
+        return False
+
+
+needs_oms = pytest.mark.skipif(not have("OMSimulator"), reason=(
+    "OMSimulator is not installed (its wheel is not on PyPI in a form that installs here: "
+    "scripts/test.sh installs ../shared/engines/omsimulator-*.whl when present)"))
+
+# what each engine prints about a problem (OMSimulator: "warning:"/"error:";
+# ecos: spdlog's "[warning]"/"[error]"/"[critical]")
+BAD_LINE = re.compile(r"^\s*(warning|error|fatal):|\[(warning|error|critical)\]", re.I)
+
+
+def engine(*args, timeout=600):
+    """Run engine_run.py in a child process; (its console lines, results)."""
+    out = args[-1]
+    r = subprocess.run([sys.executable, str(ENGINE), *map(str, args)], capture_output=True,
+                       text=True, timeout=timeout, env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    lines = (r.stdout + r.stderr).splitlines()
+    assert r.returncode == 0, "\n".join(lines[-30:])
+    bad = [ln for ln in lines if BAD_LINE.search(ln)]
+    assert not bad, "the engine complained:\n" + "\n".join(bad)
+    return lines, dict(np.load(out))
+
+
+# (archive, inputs stepped at T_STEP, outputs compared, stop)
+T_STEP = 0.05
+CASES = {
+    "ServoValve": ([("i_diff", 0.005)], ["y_spool", "Q_A", "x_flapper"], 0.2),
+    "HydrostaticGuide": ([("F_ext", 100.0)], ["h_table", "H_film", "P_pocket"], 0.3),
+    "FeedAxis": ([("Q_A", 1e-5), ("Q_B", -1e-5)], ["x_table", "p_A", "v_table"], 0.3),
+}
+
+
+def archive(model, version):
+    return FMU_DIR / ("fmi3" if version == 3 else "") / f"{model}.fmu"
+
+
+def fmpy_cs(model, version, h=1e-3):
+    """fmpy's slave stepped at h, the inputs set after the step ending at T_STEP."""
+    from fmpy import extract, instantiate_fmu, read_model_description
+
+    path = archive(model, version)
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    steps, outputs, stop = CASES[model]
+    d = extract(str(path))
+    fmu = instantiate_fmu(d, md, fmi_type="CoSimulation")
+    get = fmu.getFloat64 if version == 3 else fmu.getReal
+    set_ = fmu.setFloat64 if version == 3 else fmu.setReal
+    if version == 3:
+        fmu.enterInitializationMode(startTime=0.0)
+    else:
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    n = int(round(stop / h))
+    t = np.arange(n + 1) * h
+    y = np.empty((n + 1, len(outputs)))
+    y[0] = get([vr[o] for o in outputs])
+    for k in range(n):
+        if abs(t[k] - T_STEP) < h / 2:
+            set_([vr[s] for s, _ in steps], [v for _, v in steps])
+        fmu.doStep(t[k], h)
+        y[k + 1] = get([vr[o] for o in outputs])
+    fmu.terminate()
+    fmu.freeInstance()
+    return t, y
+
+
+def fmpy_me(model, version, solver="CVode", h=None, rtol=1e-9):
+    """fmpy's Model Exchange run with the input step at T_STEP."""
+    from fmpy import simulate_fmu
+
+    steps, outputs, stop = CASES[model]
+    names = [s for s, _ in steps]
+    rows = [(0.0, *[0.0] * len(steps)), (T_STEP, *[0.0] * len(steps)),
+            (T_STEP, *[v for _, v in steps]), (stop, *[v for _, v in steps])]
+    signals = np.array(rows, dtype=[("time", np.float64)] + [(s, np.float64) for s in names])
+    kw = dict(step_size=h, output_interval=h) if h else dict(output_interval=1e-3)
+    r = simulate_fmu(str(archive(model, version)), fmi_type="ModelExchange", solver=solver,
+                     relative_tolerance=rtol, stop_time=stop, input=signals, output=outputs, **kw)
+    return r["time"], np.column_stack([r[o] for o in outputs])
+
+
+def on(t_ref, y_ref, t):
+    """y_ref at the times t (the last sample of a time: after an event)."""
+    idx = np.searchsorted(t_ref, t + 1e-12, side="right") - 1
+    return y_ref[idx]
+
+
+@needs_oms
+@pytest.mark.parametrize("version", [2, 3])
+@pytest.mark.parametrize("model", list(CASES))
+def test_omsimulator_co_simulation_matches_fmpy(model, version, tmp_path):
+    steps, outputs, stop = CASES[model]
+    _, res = engine("oms-fmu", archive(model, version), 1, stop, 1e-3,
+                    json.dumps([[T_STEP, s, v] for s, v in steps]), json.dumps(outputs),
+                    tmp_path / "oms.npz")
+    t_ref, y_ref = fmpy_cs(model, version)
+    t = res["time"]
+    assert t[-1] == pytest.approx(stop) and len(t) == len(t_ref)
+    for j, o in enumerate(outputs):
+        span = np.ptp(y_ref[:, j])
+        assert span > 0, f"{o} does not move: the input step did not reach the FMU"
+        err = np.max(np.abs(res[o] - on(t_ref, y_ref[:, j], t))) / span
+        # measured: the valve bit for bit, the guide 5.8e-10, the axis 1.6e-11 of the range
+        assert err < 1e-8, f"{model} FMI {version} {o}: OMSimulator vs fmpy {err:.2e} of range"
+
+
+@needs_oms
+@pytest.mark.parametrize("version", [2, 3])
+@pytest.mark.parametrize("model", list(CASES))
+def test_omsimulator_model_exchange_matches_fmpy_cvode(model, version, tmp_path):
+    steps, outputs, stop = CASES[model]
+    _, res = engine("oms-fmu", archive(model, version), 2, stop, 1e-3,
+                    json.dumps([[T_STEP, s, v] for s, v in steps]), json.dumps(outputs),
+                    tmp_path / "oms.npz")
+    t_ref, y_ref = fmpy_me(model, version)
+    t = res["time"]
+    late = t > T_STEP + 5e-3  # away from the step, where the two solvers restart differently
+    for j, o in enumerate(outputs):
+        span = np.ptp(y_ref[:, j])
+        assert span > 0, f"{o} does not move"
+        err = np.max(np.abs(res[o][late] - on(t_ref, y_ref[:, j], t[late]))) / span
+        # measured <= 1.5e-3 of the range (two CVODEs; OMSimulator's takes the
+        # input step without a restart, inside its 0.1 ms maximum step)
+        assert err < 3e-3, f"{model} FMI {version} {o}: OMSimulator CVODE vs fmpy CVode {err:.2e} of range"
+
+
+@pytest.fixture(scope="module")
+def jacobi():
+    r = nc_axis_fmpy.run(1e-3, 8.0, SSP, jacobi=True)
+    return {k: v[1:] for k, v in r.items()}
+
+
+@needs_oms
+def test_omsimulator_runs_the_ssp_as_the_jacobi_master_does(jacobi, tmp_path):
+    lines, r = engine("oms-ssp", SSP, 8.0, tmp_path / "oms.npz")
+    # exactly the loop the physics has: none at initialisation (the axis
+    # starts at rest, its outputs do not depend on the valve's flows) and
+    # none in the weakly coupled system
+    assert not [ln for ln in lines if "Alg. loop" in ln], "\n".join(lines)
+    assert len(r["t"]) == len(jacobi["t"]) and r["t"][0] == pytest.approx(1e-3)
+    dx = np.max(np.abs(r["x_table"] - jacobi["x_table"]))
+    # measured 6.7e-10 m: OMSimulator couples like Jacobi
+    assert dx < 1e-8, f"x_table: OMSimulator vs fmpy --jacobi {dx:.3e} m"
+    # the SSD's parameters reached the FMUs: the move ends at 299.86 mm, not 300.83
+    assert abs(r["x_table"][-1] - jacobi["x_table"][-1]) < 1e-8
+    assert np.ptp(r["straightness_error"]) > 1e-6  # the waviness is there
+
+
+@pytest.mark.skipif(not have("ecospy"), reason="ecospy is not installed (requirements.txt)")
+def test_ecos_runs_the_ssp_with_every_parameter_set(jacobi, tmp_path):
+    lines, r = engine("ecos-ssp", SSP, 8.0, tmp_path / "ecos.npz")
+    assert len(r["t"]) == len(jacobi["t"])
+    dx = np.max(np.abs(r["x_table"] - jacobi["x_table"]))
+    # measured 2.4 um over the move: ecos also couples on the previous
+    # point's outputs, but its step order within a point differs
+    assert dx < 5e-6, f"x_table: ecos vs fmpy --jacobi {dx * 1e6:.2f} um"
+    # with no parameter set applied the table would end at 300.83 mm and the film at 0.88 um
+    assert abs(r["x_table"][-1] - jacobi["x_table"][-1]) < 5e-6
+    assert r["H_film"].min() > 90e-6
+
+
+def documented_euler_step(model, version):
+    """The stable explicit-Euler step the FMU's documentation states."""
+    import zipfile
+
+    with zipfile.ZipFile(archive(model, version)) as z:
+        page = z.read("documentation/index.html").decode()
+    m = re.search(r'<span id="euler-step-max">([^<]+)</span>', page)
+    assert m, f"{model}: the documentation states no explicit-Euler step"
+    return float(m.group(1))
+
+
+@pytest.mark.parametrize("version", [2, 3])
+@pytest.mark.parametrize("model", list(CASES))
+def test_model_exchange_under_explicit_euler_at_half_the_documented_step(model, version):
+    """A fixed-step explicit host (fmpy's Euler, which steps by output_interval)
+    at half and a quarter of the documented stable step, with the input step:
+    it follows CVode, and the error halves with the step (first order)."""
+    h = documented_euler_step(model, version) / 2
+    t_ref, y_ref = fmpy_me(model, version, rtol=1e-10)
+    grid = np.arange(0.0, CASES[model][2] + 1e-9, 1e-3)
+    errors = []
+    for step in (h, h / 2):
+        t, y = fmpy_me(model, version, solver="Euler", h=step)
+        e = [np.max(np.abs(on(t, y[:, j], grid) - on(t_ref, y_ref[:, j], grid))) / np.ptp(y_ref[:, j])
+             for j in range(y.shape[1])]
+        errors.append(max(e))
+    assert errors[0] < 2e-1, f"{model}: Euler at {h:.2e} s is {errors[0]:.1e} of the range off CVode"
+    ratio = errors[0] / errors[1]
+    assert 1.6 < ratio < 2.5, f"{model}: error {errors[0]:.2e} -> {errors[1]:.2e} when the step halves (ratio {ratio:.2f})"
