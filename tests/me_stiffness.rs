@@ -51,12 +51,16 @@ fn euler_bound(a: &DMatrix<f64>) -> (f64, f64, Vec<(f64, f64)>) {
     (fastest, h, list)
 }
 
-fn at<M: Model>(
-    label: &str,
-    reals: &[(u32, f64)],
-    bools: &[(u32, bool)],
-    settle: f64,
-) -> (String, f64, f64, Vec<(f64, f64)>) {
+/// One operating point: its label, the fastest |λ|, the Euler bound and
+/// the eigenvalues (re, im), slowest first.
+struct Point {
+    label: String,
+    fastest: f64,
+    h: f64,
+    eigenvalues: Vec<(f64, f64)>,
+}
+
+fn at<M: Model>(label: &str, reals: &[(u32, f64)], bools: &[(u32, bool)], settle: f64) -> Point {
     let mut s = Simulation::<M>::new();
     s.setup_experiment(None, 0.0, None).expect("setup");
     for (vr, b) in bools {
@@ -73,14 +77,25 @@ fn at<M: Model>(
         let t = s.time();
         s.do_step(t, 1e-4).expect("step");
     }
-    let (fast, h, ev) = euler_bound(&jacobian(&s));
-    (format!("{} {label}", M::NAME), fast, h, ev)
+    let (fastest, h, eigenvalues) = euler_bound(&jacobian(&s));
+    Point {
+        label: format!("{} {label}", M::NAME),
+        fastest,
+        h,
+        eigenvalues,
+    }
 }
 
-fn report(rows: &[(String, f64, f64, Vec<(f64, f64)>)]) -> f64 {
+fn report(rows: &[Point]) -> f64 {
     let mut h_min = f64::INFINITY;
-    for (label, fast, h, ev) in rows {
-        let ev: Vec<String> = ev
+    for Point {
+        label,
+        fastest: fast,
+        h,
+        eigenvalues,
+    } in rows
+    {
+        let ev: Vec<String> = eigenvalues
             .iter()
             .rev()
             .take(3)
