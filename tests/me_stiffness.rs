@@ -179,6 +179,44 @@ fn guide_euler_step() {
 }
 
 #[test]
+fn guide_massless_spool_removes_the_mass_mode() {
+    let massless = [(G::massless_spool as u32, true)];
+    let rows = [
+        at::<HydrostaticGuide>("massless spool, rest", &[], &massless, 0.0),
+        at::<HydrostaticGuide>(
+            "massless spool, +100 % load",
+            &[(G::F_ext as u32, 422.67)],
+            &massless,
+            0.5,
+        ),
+        at::<HydrostaticGuide>(
+            "massless spool, open loop",
+            &[],
+            &[
+                (G::massless_spool as u32, true),
+                (G::closed_loop as u32, false),
+            ],
+            0.0,
+        ),
+    ];
+    let h = report(&rows);
+    let with_mass = at::<HydrostaticGuide>("with mass, rest", &[], &[], 0.0);
+    assert!(
+        h > 10.0 * with_mass.h,
+        "massless: Euler h < {h:e} s, with the mass {:e} s",
+        with_mass.h
+    );
+    assert!(
+        MASSLESS_EULER_STEP_MAX <= h && MASSLESS_EULER_STEP_MAX >= 0.8 * h,
+        "the documented massless bound {MASSLESS_EULER_STEP_MAX:e} s vs {h:e} s"
+    );
+}
+
+/// docs/model_exchange.md and the guide's documentation: the stable
+/// explicit-Euler step with `massless_spool = true`.
+const MASSLESS_EULER_STEP_MAX: f64 = 2.0e-4;
+
+#[test]
 fn axis_euler_step() {
     let rows = [
         at::<FeedAxis>("rest", &[], &[], 0.0),
@@ -203,4 +241,60 @@ fn axis_euler_step() {
     ];
     let h = report(&rows);
     check_documented::<FeedAxis>(h);
+}
+
+/// The table's height after a +10 % load step, with or without the spool's
+/// mass, sampled every 1 ms for 0.3 s (co-simulation).
+fn load_step(massless: bool) -> Vec<f64> {
+    let mut s = Simulation::<HydrostaticGuide>::new();
+    s.setup_experiment(None, 0.0, None).expect("setup");
+    s.set_boolean(&[G::massless_spool as u32], &[massless])
+        .expect("bool");
+    s.enter_initialization_mode().expect("init");
+    s.exit_initialization_mode().expect("exit");
+    s.set_real(&[G::F_ext as u32], &[42.27]).expect("load");
+    let mut h = Vec::new();
+    for k in 0..300 {
+        s.do_step(k as f64 * 1e-3, 1e-3).expect("step");
+        h.push(s.get_real(&[G::h_table as u32]).expect("h")[0]);
+    }
+    h
+}
+
+#[test]
+fn the_massless_spool_moves_the_table_as_the_20_g_one_does() {
+    // 20 g sits far above the loop's band (the mass mode at 1.4e5 1/s, the
+    // loop's at 9.5 Hz): neglecting it changes the response by little
+    // (measured 4.3e-10 m of the 1.52 um deflection, 2.8e-4)
+    let (a, b) = (load_step(false), load_step(true));
+    let range = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    assert!(range > 1e-7, "the load step moves the table ({range:e} m)");
+    let err = a
+        .iter()
+        .zip(&b)
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+    assert!(
+        err < 1e-3 * range,
+        "massless vs 20 g: {err:e} m of a {range:e} m deflection"
+    );
+    // and not by nothing: it is a different model
+    assert!(err > 0.0);
+}
+
+#[test]
+fn a_massless_spool_with_compressible_chambers_is_refused() {
+    let mut s = Simulation::<HydrostaticGuide>::new();
+    s.setup_experiment(None, 0.0, None).expect("setup");
+    s.set_boolean(
+        &[G::massless_spool as u32, G::compressible as u32],
+        &[true, true],
+    )
+    .expect("bool");
+    s.enter_initialization_mode().expect("init");
+    let e = s.exit_initialization_mode().expect_err("refused");
+    assert!(
+        e.message.contains("massless_spool") && e.message.contains("compressible"),
+        "{}",
+        e.message
+    );
 }

@@ -544,6 +544,14 @@ fn derivatives_depend_on_nothing_their_declared_dependencies_leave_out() {
             "HydrostaticGuide",
             &[("compressible", false), ("closed_loop", false)],
         ),
+        (
+            "HydrostaticGuide",
+            &[("massless_spool", true), ("closed_loop", true)],
+        ),
+        (
+            "HydrostaticGuide",
+            &[("massless_spool", true), ("closed_loop", false)],
+        ),
         ("FeedAxis", &[]),
     ];
     let mut seed = 0x2545_f491_4f6c_dd1d_u64;

@@ -216,10 +216,13 @@ fn valve_derivatives_are_exact() {
 
 #[test]
 fn guide_derivatives_are_exact() {
-    for compressible in [false, true] {
+    for (compressible, massless) in [(false, false), (true, false), (false, true)] {
         let mut s = running::<HydrostaticGuide>(
             &[(G::F_ext as u32, 60.0), (G::w_guide as u32, 2e-6)],
-            &[(G::compressible as u32, compressible)],
+            &[
+                (G::compressible as u32, compressible),
+                (G::massless_spool as u32, massless),
+            ],
         );
         steps(&mut s, 4, 1e-3);
         check_against_central_differences(&s, "guide after a load step");

@@ -104,7 +104,7 @@ def fmpy_cs(model, version, h=1e-3):
     return t, y
 
 
-def fmpy_me(model, version, solver="CVode", h=None, rtol=1e-9):
+def fmpy_me(model, version, solver="CVode", h=None, rtol=1e-9, start_values=None):
     """fmpy's Model Exchange run with the input step at T_STEP."""
     from fmpy import simulate_fmu
 
@@ -115,7 +115,8 @@ def fmpy_me(model, version, solver="CVode", h=None, rtol=1e-9):
     signals = np.array(rows, dtype=[("time", np.float64)] + [(s, np.float64) for s in names])
     kw = dict(step_size=h, output_interval=h) if h else dict(output_interval=1e-3)
     r = simulate_fmu(str(archive(model, version)), fmi_type="ModelExchange", solver=solver,
-                     relative_tolerance=rtol, stop_time=stop, input=signals, output=outputs, **kw)
+                     relative_tolerance=rtol, stop_time=stop, input=signals, output=outputs,
+                     start_values=start_values or {}, **kw)
     return r["time"], np.column_stack([r[o] for o in outputs])
 
 
@@ -210,18 +211,27 @@ def documented_euler_step(model, version):
     return float(m.group(1))
 
 
+# the guide's massless_spool option: its stable step (docs/model_exchange.md,
+# MASSLESS_EULER_STEP_MAX in tests/me_stiffness.rs)
+MASSLESS_EULER_STEP = 2.0e-4
+
+
 @pytest.mark.parametrize("version", [2, 3])
-@pytest.mark.parametrize("model", list(CASES))
+@pytest.mark.parametrize("model", list(CASES) + ["HydrostaticGuide massless_spool"])
 def test_model_exchange_under_explicit_euler_at_half_the_documented_step(model, version):
     """A fixed-step explicit host (fmpy's Euler, which steps by output_interval)
     at half and a quarter of the documented stable step, with the input step:
     it follows CVode, and the error halves with the step (first order)."""
-    h = documented_euler_step(model, version) / 2
-    t_ref, y_ref = fmpy_me(model, version, rtol=1e-10)
+    model, _, option = model.partition(" ")
+    if option:
+        start, h = {option: True}, MASSLESS_EULER_STEP / 2
+    else:
+        start, h = {}, documented_euler_step(model, version) / 2
+    t_ref, y_ref = fmpy_me(model, version, rtol=1e-10, start_values=start)
     grid = np.arange(0.0, CASES[model][2] + 1e-9, 1e-3)
     errors = []
     for step in (h, h / 2):
-        t, y = fmpy_me(model, version, solver="Euler", h=step)
+        t, y = fmpy_me(model, version, solver="Euler", h=step, start_values=start)
         e = [np.max(np.abs(on(t, y[:, j], grid) - on(t_ref, y_ref[:, j], grid))) / np.ptp(y_ref[:, j])
              for j in range(y.shape[1])]
         errors.append(max(e))

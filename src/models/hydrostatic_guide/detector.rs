@@ -140,8 +140,78 @@ fn leak_flow(p: &GuideParams, ps: f64, gap: f64, q: f64) -> f64 {
     b
 }
 
+/// The force on the spool, eq. (11): A1·(P2 − P2′) − 2k·y − preload − stops.
+pub fn spool_force<T: Real>(p: &GuideParams, p2: T, p2b: T, y: T, v: T) -> T {
+    let stop = crate::hydraulics::end_stop_force(y, v, p.y_stop, STOP_STIFFNESS, p.ms);
+    (p2 - p2b) * p.a1 - y * (2.0 * p.k) - p.preload + stop
+}
+
 /// Spool acceleration, eq. (11): ms·ÿ = A1·(P2 − P2′) − 2k·y − preload − stops.
 pub fn spool_acceleration<T: Real>(p: &GuideParams, p2: T, p2b: T, y: T, v: T) -> T {
-    let stop = crate::hydraulics::end_stop_force(y, v, p.y_stop, STOP_STIFFNESS, p.ms);
-    ((p2 - p2b) * p.a1 - y * (2.0 * p.k) - p.preload + stop) / p.ms
+    spool_force(p, p2, p2b, y, v) / p.ms
+}
+
+/// The force on the spool at position `y` moving at `v`, the face pressures
+/// following from the face flows A1·v (incompressible).
+fn balance<T: Real>(p: &GuideParams, ps: T, gap: T, y: T, v: T) -> T {
+    let (p2, p2b, _) = face_pressures(p, ps, gap, v);
+    spool_force(p, p2, p2b, y, v)
+}
+
+/// The massless spool's velocity (assumption i, `massless_spool`): the root
+/// of `spool_force(v) = 0`, which falls strictly with v (moving towards +y
+/// draws oil from the nozzle-side face and feeds the other). Solved in f64
+/// (bracketed secant, to 1e-15 of the bracket), its tangent from the
+/// implicit-function theorem. The paper's eq. (10) with ms = 0.
+pub fn massless_velocity<T: Real>(p: &GuideParams, ps: T, gap: T, y: T) -> T {
+    let f = |v: f64| balance(p, ps.re(), gap.re(), y.re(), v);
+    let (mut lo, mut hi) = (-1e-3, 1e-3);
+    let (mut flo, mut fhi) = (f(lo), f(hi));
+    // widen to a sign change (a spool at its stop can need a fast flow)
+    while flo < 0.0 && lo > -10.0 {
+        lo *= 10.0;
+        flo = f(lo);
+    }
+    while fhi > 0.0 && hi < 10.0 {
+        hi *= 10.0;
+        fhi = f(hi);
+    }
+    let mut v = 0.0;
+    if flo >= 0.0 && fhi <= 0.0 {
+        for _ in 0..200 {
+            let mut c = if flo != fhi {
+                hi - fhi * (hi - lo) / (fhi - flo)
+            } else {
+                0.5 * (lo + hi)
+            };
+            if !(c > lo && c < hi) {
+                c = 0.5 * (lo + hi);
+            }
+            let fc = f(c);
+            v = c;
+            if fc == 0.0 || hi - lo <= 1e-15 * hi.abs().max(lo.abs()).max(1e-12) {
+                break;
+            }
+            // Illinois: halve the kept end's value so both ends move
+            if fc > 0.0 {
+                lo = c;
+                flo = fc;
+                fhi *= 0.5;
+            } else {
+                hi = c;
+                fhi = fc;
+                flo *= 0.5;
+            }
+        }
+    } else {
+        // no balance within ±10 m/s (a cavitating face): the nearer bound
+        v = if flo < 0.0 { lo } else { hi };
+    }
+    if !T::DIFFERENTIATES {
+        return T::cst(v);
+    }
+    let residual = balance(p, ps, gap, y, T::cst(v));
+    let (c, d) = (Dual::<1>::cst, Dual::<1>::var(v, 0));
+    let slope = balance(p, c(ps.re()), c(gap.re()), c(y.re()), d).eps[0];
+    T::implicit(v, residual, slope)
 }

@@ -58,7 +58,15 @@ pub const STATES: [StateVar; N] = [
         description: "Detector spool displacement y",
         unit: "m",
         nominal: 1e-4,
-        depends_on: &["state.v_spool"],
+        // v; with massless_spool the balance of eq. (11): table height, spool, gap inputs
+        depends_on: &[
+            "state.h",
+            "state.y",
+            "state.v_spool",
+            "z_ref",
+            "x_cam",
+            "p_S",
+        ],
         initial_depends_on: &["z_ref", "w_guide", "F_ext", "x_cam", "p_S", "x_table"],
     },
     StateVar {
@@ -226,10 +234,21 @@ fn pressures_at<T: Real>(
         );
     }
     let gap = nozzle_gap(p, u, x[0]);
-    let (p2, p2b, c1) = detector::face_pressures(p, u.ps, gap, x[3]);
+    let (p2, p2b, c1) = detector::face_pressures(p, u.ps, gap, spool_velocity(p, u, x));
     // squeeze: the film changes at Ḣ = ḣ − ẇ (eqs. (23), (25))
     let (p3, c2) = pad::pocket_pressure(p, u.ps, x[2], hf, x[1] - w_dot);
     (p2, p2b, p3, c1 || c2)
+}
+
+/// The spool's velocity: the state, or with `massless_spool` the velocity
+/// that balances eq. (11) without inertia.
+#[inline]
+pub fn spool_velocity<T: Real>(p: &GuideParams, u: &Inputs<T>, x: &[T; N]) -> T {
+    if p.massless_spool {
+        detector::massless_velocity(p, u.ps, nozzle_gap(p, u, x[0]), x[2])
+    } else {
+        x[3]
+    }
 }
 
 /// The right-hand side for one communication step.
@@ -247,8 +266,13 @@ pub fn rhs<T: Real>(p: &GuideParams, u: &Inputs<T>, t: f64, x: &[T; N]) -> [T; N
     let mut dx = [T::cst(0.0); N];
     dx[0] = x[1];
     dx[1] = pad::table_acceleration(p, hf, p3, x[1], u.f_ext);
-    dx[2] = x[3];
-    dx[3] = detector::spool_acceleration(p, p2, p2b, x[2], x[3]);
+    if p.massless_spool {
+        // the velocity state stays 0: not integrated
+        dx[2] = spool_velocity(p, u, x);
+    } else {
+        dx[2] = x[3];
+        dx[3] = detector::spool_acceleration(p, p2, p2b, x[2], x[3]);
+    }
     if p.compressible {
         let gap = nozzle_gap(p, u, x[0]);
         let q1 = detector::q_orifice_1(p, u.ps, p2);
@@ -281,9 +305,19 @@ impl OdeSystem<N> for GuideOde<'_> {
     }
 
     fn sparsity(&self) -> Option<[u32; N]> {
-        // P2, P2', P3 are states only when compressible
-        let active = if self.p.compressible { 0x7f } else { 0x0f };
-        Some(crate::model::sparsity(&STATES, active))
+        // P2, P2', P3 are states only when compressible; the spool's
+        // velocity is not one when massless
+        let active = match (self.p.compressible, self.p.massless_spool) {
+            (true, _) => 0x7f,
+            (false, false) => 0x0f,
+            (false, true) => 0x07,
+        };
+        let mut rows = crate::model::sparsity(&STATES, active);
+        if !self.p.massless_spool {
+            // dy/dt = v: what the table lists for y beyond v is the massless case's
+            rows[2] &= 1 << 3;
+        }
+        Some(rows)
     }
 }
 
@@ -350,8 +384,10 @@ impl HydrostaticGuide {
         } else {
             surface(p, u, u.t0).0
         };
+        // (the equilibrium is the same with and without the spool's mass)
         let pinc = GuideParams {
             compressible: false,
+            massless_spool: false,
             ..*p
         };
         let ode_inc = GuideOde { p: &pinc, u: *u };

@@ -16,6 +16,8 @@ pub struct GuideParams {
     pub waviness: [(f64, f64); 2],
     pub lift_stop: f64,
     pub compressible: bool,
+    /// The spool without inertia (assumption i): its velocity balances eq. (11).
+    pub massless_spool: bool,
     pub rel_tol: f64,
     pub rho: f64,
     pub eta: f64,
@@ -82,6 +84,7 @@ impl GuideParams {
             ],
             lift_stop: r(G::lift_stop),
             compressible: s.boolean(G::compressible as u32),
+            massless_spool: s.boolean(G::massless_spool as u32),
             rel_tol: r(G::rel_tol),
             rho: r(G::gamma) / g,
             eta: r(G::eta),
@@ -132,6 +135,9 @@ impl GuideParams {
     /// port coefficient and κ (docs/hydrostatic_guide.md explains each choice).
     fn calibrate(&mut self) -> Result<(), String> {
         let ps = self.ps_cal;
+        if self.massless_spool && self.compressible {
+            return Err("massless_spool = true needs compressible = false: with compressible spool chambers the face pressures are states and a massless spool has no velocity of its own (set one of the two to false)".into());
+        }
         if self.p30 >= ps {
             return Err(format!(
                 "P30 = {} Pa must be below the supply {ps} Pa",

@@ -45,6 +45,8 @@ variable_table! {
         description: "When the host gives no input derivative (fmi2SetRealInputDerivatives), ramp w_guide over a step with the slope of its last two values, so the squeeze film sees the guide's motion; false = hold it", entity: "/guide/options/extrapolate_w_guide" },
     compressible { name: "compressible", causality: Parameter, variability: Fixed, start: Start::Bool(false),
         description: "Oil compressibility in the pocket and both spool chambers (false = the paper's assumption vi)", entity: "/guide/options/compressible" },
+    massless_spool { name: "massless_spool", causality: Parameter, variability: Fixed, start: Start::Bool(false),
+        description: "Detector spool mass neglected (the paper's assumption i): the spool moves at the velocity that balances eq. (11) without inertia, a first-order detector; removes the mass mode (-1.36e5 1/s), so explicit-Euler Model Exchange is stable up to about 0.24 ms instead of 15 us; needs compressible = false", entity: "/guide/options/massless_spool" },
     waviness_amplitude { name: "waviness_amplitude", causality: Parameter, variability: Fixed, start: Start::Real(0.0), unit: "m", display_unit: "um",
         min: Some(-1e-3), max: Some(1e-3),
         description: "Built-in guide waviness, first component: w_profile(x) = a1*sin(2 pi x/lambda1) + a2*sin(2 pi x/lambda2) at x = x_table, added to w_guide; 0 = off", entity: "/guide/waviness/a1" },
