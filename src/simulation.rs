@@ -109,9 +109,10 @@ pub fn crossed(a: &[f64], b: &[f64]) -> bool {
 }
 
 /// Magic and version of serialised FMU states (3: the valve's stick/slip
-/// state; a state of an earlier build is refused by its version).
+/// state; 4: the guide's massless_spool row and option; a state of an
+/// earlier build is refused by its version).
 const STATE_MAGIC: &[u8; 4] = b"HSv1";
-const STATE_VERSION: u16 = 3;
+const STATE_VERSION: u16 = 4;
 
 impl<M: Model> Default for Simulation<M> {
     fn default() -> Self {
