@@ -72,7 +72,7 @@ fuzz_target!(|data: &[u8]| {
                 let _ = fmi2DoStep(c, t, 1e-3, FMI2_TRUE);
             }
             let mut out = [0.0; 4];
-            let vr = [0u32, 1, 2, 3];
+            let vr = [1u32, 2, 3, 4]; // the first four rows (value references from 1)
             let _ = fmi2GetReal(c, vr.as_ptr(), 4, out.as_mut_ptr());
             let _ = fmi2FreeFMUstate(c, &mut s);
         }
