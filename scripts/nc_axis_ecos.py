@@ -22,7 +22,6 @@ every step (its CSV writer prints six decimals, too few for micrometres).
 
 import pathlib
 import sys
-import time
 
 import numpy as np
 
@@ -63,13 +62,6 @@ def run(h=None, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS, parameter_s
 
 
 if __name__ == "__main__":
-    from nc_axis_fmpy import cli_args, outputs_by_model, summary
+    from nc_axis_fmpy import engine_main
 
-    try:
-        system, h, stop = cli_args(sys.argv[1:], "usage: nc_axis_ecos.py [SSP] [step_size] [stop_time]")
-        w = time.perf_counter()
-        r = run(h, stop, ssp=system.path, outputs=outputs_by_model(system))
-    except (ssp_system.CouplingError, RuntimeError, ImportError) as e:
-        sys.exit(f"nc_axis_ecos: {e}")
-    print(f"{system.path.name}: {len(r['t'])} points {r['t'][0]}..{r['t'][-1]} s: "
-          f"{summary(r, stop, time.perf_counter() - w)}")
+    engine_main("nc_axis_ecos.py", run, errors=(ImportError,))

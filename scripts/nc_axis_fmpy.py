@@ -211,13 +211,15 @@ def outputs_by_model(system):
     return [(key, by_model[model_of[c]], v) for key, c, v in OUTPUTS]
 
 
-def cli_args(argv, usage):
-    """[SSP] [step_size] [stop_time] [--jacobi]: an argument ending in .ssp is
+def cli_args(argv, usage, flags=()):
+    """[SSP] [step_size] [stop_time] [flags]: an argument ending in .ssp is
     the archive (default target/fmu/NCAxis.ssp), numbers are step and stop
-    (default: the SSD's experiment)."""
+    (default: the SSD's experiment); a flag not in `flags` is refused."""
     ssp, numbers = SSP, []
     for a in argv:
         if a.startswith("--"):
+            if a not in flags:
+                sys.exit(f"{usage}\nunknown option '{a}'")
             continue
         if a.endswith(".ssp"):
             ssp = pathlib.Path(a)
@@ -234,6 +236,21 @@ def cli_args(argv, usage):
     return system, h, stop
 
 
+def engine_main(script, run, errors=()):
+    """The command line of an engine script that loads the SSP itself
+    (libcosim, OMSimulator, ecos): `script [SSP] [step_size] [stop_time]`,
+    `run(h, stop, ssp=..., outputs=...)`; the errors in `errors` (and a
+    CouplingError) end it with the script's name and the message."""
+    try:
+        system, h, stop = cli_args(sys.argv[1:], f"usage: {script} [SSP] [step_size] [stop_time]")
+        w = time.perf_counter()
+        r = run(h, stop, ssp=system.path, outputs=outputs_by_model(system))
+    except (ssp_system.CouplingError, RuntimeError, *errors) as e:
+        sys.exit(f"{script.removesuffix('.py')}: {e}")
+    print(f"{system.path.name}: {len(r['t'])} points {r['t'][0]}..{r['t'][-1]} s: "
+          f"{summary(r, stop, time.perf_counter() - w)}")
+
+
 def summary(r, stop, wall):
     return (f"final x {r['x_table'][-1] * 1e3:.4f} mm, film {r['H_film'].min() * 1e6:.2f}"
             f"..{r['H_film'].max() * 1e6:.2f} um; {wall:.2f} s wall for {stop:g} s "
@@ -243,7 +260,7 @@ def summary(r, stop, wall):
 if __name__ == "__main__":
     usage = "usage: nc_axis_fmpy.py [SSP] [step_size] [stop_time] [--jacobi]"
     try:
-        system, h, stop = cli_args(sys.argv[1:], usage)
+        system, h, stop = cli_args(sys.argv[1:], usage, flags=("--jacobi",))
         w = time.perf_counter()
         with Master(system, jacobi="--jacobi" in sys.argv) as m:
             r = m.run(stop, h, outputs=outputs_by_model(system))

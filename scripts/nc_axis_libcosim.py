@@ -15,7 +15,6 @@ import pathlib
 import shutil
 import sys
 import tempfile
-import time
 
 import numpy as np
 
@@ -83,13 +82,6 @@ def run(h=1e-3, stop=8.0, ssp=SSP, parameters=None, outputs=OUTPUTS):
 
 
 if __name__ == "__main__":
-    from nc_axis_fmpy import cli_args, outputs_by_model, summary
+    from nc_axis_fmpy import engine_main
 
-    try:
-        system, h, stop = cli_args(sys.argv[1:], "usage: nc_axis_libcosim.py [SSP] [step_size] [stop_time]")
-        w = time.perf_counter()
-        r = run(h, stop, ssp=system.path, outputs=outputs_by_model(system))
-    except (ssp_system.CouplingError, RuntimeError) as e:
-        sys.exit(f"nc_axis_libcosim: {e}")
-    print(f"{system.path.name}: {len(r['t'])} points {r['t'][0]}..{r['t'][-1]} s: "
-          f"{summary(r, stop, time.perf_counter() - w)}")
+    engine_main("nc_axis_libcosim.py", run)

@@ -126,14 +126,22 @@ def on(t_ref, y_ref, t):
     return y_ref[idx]
 
 
+def oms_single(model, version, system_type, tmp_path):
+    """One archive in OMSimulator (1 = its master, 2 = its CVODE), the
+    case's inputs stepped at T_STEP; the outputs every 1 ms."""
+    steps, outputs, stop = CASES[model]
+    _, res = engine("oms-fmu", archive(model, version), system_type, stop, 1e-3,
+                    json.dumps([[T_STEP, s, v] for s, v in steps]), json.dumps(outputs),
+                    tmp_path / "oms.npz")
+    return res
+
+
 @needs_oms
 @pytest.mark.parametrize("version", [2, 3])
 @pytest.mark.parametrize("model", list(CASES))
 def test_omsimulator_co_simulation_matches_fmpy(model, version, tmp_path):
-    steps, outputs, stop = CASES[model]
-    _, res = engine("oms-fmu", archive(model, version), 1, stop, 1e-3,
-                    json.dumps([[T_STEP, s, v] for s, v in steps]), json.dumps(outputs),
-                    tmp_path / "oms.npz")
+    _, outputs, stop = CASES[model]
+    res = oms_single(model, version, 1, tmp_path)
     t_ref, y_ref = fmpy_cs(model, version)
     t = res["time"]
     assert t[-1] == pytest.approx(stop) and len(t) == len(t_ref)
@@ -149,10 +157,8 @@ def test_omsimulator_co_simulation_matches_fmpy(model, version, tmp_path):
 @pytest.mark.parametrize("version", [2, 3])
 @pytest.mark.parametrize("model", list(CASES))
 def test_omsimulator_model_exchange_matches_fmpy_cvode(model, version, tmp_path):
-    steps, outputs, stop = CASES[model]
-    _, res = engine("oms-fmu", archive(model, version), 2, stop, 1e-3,
-                    json.dumps([[T_STEP, s, v] for s, v in steps]), json.dumps(outputs),
-                    tmp_path / "oms.npz")
+    _, outputs, _ = CASES[model]
+    res = oms_single(model, version, 2, tmp_path)
     t_ref, y_ref = fmpy_me(model, version)
     t = res["time"]
     late = t > T_STEP + 5e-3  # away from the step, where the two solvers restart differently
