@@ -136,6 +136,18 @@ def oms_single(model, version, system_type, tmp_path):
     return res
 
 
+def range_errors(res, outputs, t_ref, y_ref, mask):
+    """{output: max |engine − reference| / the reference's range} over the
+    engine's times where `mask`; every output must move."""
+    t = res["time"][mask]
+    errors = {}
+    for j, o in enumerate(outputs):
+        span = np.ptp(y_ref[:, j])
+        assert span > 0, f"{o} does not move: the input step did not reach the FMU"
+        errors[o] = np.max(np.abs(res[o][mask] - on(t_ref, y_ref[:, j], t))) / span
+    return errors
+
+
 @needs_oms
 @pytest.mark.parametrize("version", [2, 3])
 @pytest.mark.parametrize("model", list(CASES))
@@ -145,10 +157,7 @@ def test_omsimulator_co_simulation_matches_fmpy(model, version, tmp_path):
     t_ref, y_ref = fmpy_cs(model, version)
     t = res["time"]
     assert t[-1] == pytest.approx(stop) and len(t) == len(t_ref)
-    for j, o in enumerate(outputs):
-        span = np.ptp(y_ref[:, j])
-        assert span > 0, f"{o} does not move: the input step did not reach the FMU"
-        err = np.max(np.abs(res[o] - on(t_ref, y_ref[:, j], t))) / span
+    for o, err in range_errors(res, outputs, t_ref, y_ref, t >= 0).items():
         # measured: the valve bit for bit, the guide 5.8e-10, the axis 1.6e-11 of the range
         assert err < 1e-8, f"{model} FMI {version} {o}: OMSimulator vs fmpy {err:.2e} of range"
 
@@ -160,12 +169,8 @@ def test_omsimulator_model_exchange_matches_fmpy_cvode(model, version, tmp_path)
     _, outputs, _ = CASES[model]
     res = oms_single(model, version, 2, tmp_path)
     t_ref, y_ref = fmpy_me(model, version)
-    t = res["time"]
-    late = t > T_STEP + 5e-3  # away from the step, where the two solvers restart differently
-    for j, o in enumerate(outputs):
-        span = np.ptp(y_ref[:, j])
-        assert span > 0, f"{o} does not move"
-        err = np.max(np.abs(res[o][late] - on(t_ref, y_ref[:, j], t[late]))) / span
+    late = res["time"] > T_STEP + 5e-3  # away from the step, where the two solvers restart differently
+    for o, err in range_errors(res, outputs, t_ref, y_ref, late).items():
         # measured <= 1.5e-3 of the range (two CVODEs; OMSimulator's takes the
         # input step without a restart, inside its 0.1 ms maximum step)
         assert err < 3e-3, f"{model} FMI {version} {o}: OMSimulator CVODE vs fmpy CVode {err:.2e} of range"
