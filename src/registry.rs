@@ -20,6 +20,8 @@ pub trait Slave: Send {
     /// After fmi2Fatal (a caught panic, or an error the instance cannot
     /// recover from): only fmi2FreeInstance is allowed from now on.
     fn mark_fatal(&mut self);
+    /// After an fmi3Error (FMI 3.0 §2.3.1): Terminated.
+    fn mark_terminated_after_error(&mut self);
     fn time(&self) -> f64;
     fn setup_experiment(
         &mut self,
@@ -103,6 +105,9 @@ impl<M: Model> Slave for Simulation<M> {
     }
     fn mark_fatal(&mut self) {
         Simulation::mark_fatal(self)
+    }
+    fn mark_terminated_after_error(&mut self) {
+        Simulation::mark_terminated_after_error(self)
     }
     fn kind(&self) -> Kind {
         Simulation::kind(self)

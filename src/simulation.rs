@@ -161,6 +161,16 @@ impl<M: Model> Simulation<M> {
         self.phase = Phase::Fatal;
     }
 
+    /// FMI 3.0 §2.3.1: a function called in the super state "FMU State
+    /// Settable" that returns fmi3Error puts the instance in Terminated
+    /// (from there: getters, fmi3SetFMUState, fmi3Reset, fmi3FreeInstance).
+    /// FMI 2.0 keeps a refused call that changed nothing usable.
+    pub fn mark_terminated_after_error(&mut self) {
+        if self.phase != Phase::Fatal {
+            self.phase = Phase::Terminated;
+        }
+    }
+
     pub fn time(&self) -> f64 {
         self.time
     }
@@ -456,7 +466,10 @@ impl<M: Model> Simulation<M> {
         Ok(())
     }
 
-    const GET_PHASES: [Phase; 7] = [
+    /// Where values can be read (Instantiated: the start values, FMI 3.0
+    /// §2.3.2; the FMI 2.0 state table keeps fmi2Get* out of it).
+    const GET_PHASES: [Phase; 8] = [
+        Phase::Instantiated,
         Phase::InitializationMode,
         Phase::StepComplete,
         Phase::StepFailed,
@@ -703,6 +716,13 @@ impl<M: Model> Simulation<M> {
         if !t.is_finite() {
             return Err(CallError::new(format!(
                 "fmi2SetTime: time = {t} is not finite"
+            )));
+        }
+        // FMI 3.0 §3.2.1 (and the sense of FMI 2.0 §3.2): time runs from the start time
+        if t < self.start_time {
+            return Err(CallError::new(format!(
+                "fmi2SetTime: time = {t} s is before the start time {} s of this run; time must be >= startTime",
+                self.start_time
             )));
         }
         self.time = t;

@@ -45,6 +45,46 @@ pub fn call(
         let Some(inst) = (unsafe { instance(c) }) else {
             return FMI2_ERROR;
         };
+        let status = checked_call(inst, fname, args, f);
+        if status == FMI2_ERROR && fname.starts_with("fmi3") {
+            // FMI 3.0 §2.3.1: an fmi3Error leaves the instance Terminated
+            inst.slave.mark_terminated_after_error();
+        }
+        status
+    }));
+    match result {
+        Ok(s) => s,
+        Err(payload) => {
+            let why = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                // SAFETY: as above; the panic unwound out of the borrow
+                if let Some(inst) = unsafe { instance(c) } {
+                    // its state may be half updated: nothing may use it again
+                    inst.slave.mark_fatal();
+                    inst.error(&CallError {
+                        fatal: true,
+                        message: format!("{fname}: internal error: {why}"),
+                    });
+                }
+            }));
+            FMI2_FATAL
+        }
+    }
+}
+
+/// [`call`] once the instance is resolved: interface and state checks,
+/// logging, recording, the body, its error reported.
+fn checked_call(
+    inst: &mut Instance,
+    fname: &'static str,
+    args: impl FnOnce() -> String,
+    f: impl FnOnce(&mut Instance) -> Result<fmi2Status, CallError>,
+) -> fmi2Status {
+    {
         if let Some(kind) = state_table::interface(fname) {
             if kind != inst.slave.kind() {
                 let why = format!(
@@ -70,10 +110,12 @@ pub fn call(
         }
         let log_calls = inst.category_enabled("logCalls");
         // the host's calls go to the recording too (getters are noise; setters describe themselves)
+        // (an FMI 3.0 function by its FMI 2.0 row: the same run records alike in both)
+        let row = state_table::row(fname);
         let record = inst.recorder.is_some()
-            && !(fname.starts_with("fmi2Get") && fname != "fmi2GetFMUstate")
-            && fname != "fmi2SetReal"
-            && fname != "fmi2DoStep";
+            && !(row.starts_with("fmi2Get") && row != "fmi2GetFMUstate")
+            && row != "fmi2SetReal"
+            && row != "fmi2DoStep";
         let text = (log_calls || record).then(|| format!("{fname}({})", args()));
         if let (true, Some(t)) = (log_calls, &text) {
             inst.log(FMI2_OK, "logCalls", t);
@@ -100,28 +142,6 @@ pub fn call(
             inst.record_text(level, format!("{t} -> {}", status_name(status)));
         }
         status
-    }));
-    match result {
-        Ok(s) => s,
-        Err(payload) => {
-            let why = payload
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "unknown panic".into());
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                // SAFETY: as above; the panic unwound out of the borrow
-                if let Some(inst) = unsafe { instance(c) } {
-                    // its state may be half updated: nothing may use it again
-                    inst.slave.mark_fatal();
-                    inst.error(&CallError {
-                        fatal: true,
-                        message: format!("{fname}: internal error: {why}"),
-                    });
-                }
-            }));
-            FMI2_FATAL
-        }
     }
 }
 

@@ -192,31 +192,43 @@ pub unsafe extern "C" fn fmi2SetReal(
     // SAFETY: the caller's contract, passed on
     unsafe {
         setter(c, "fmi2SetReal", vr, nvr, value, |inst, vrs, values| {
-            let r = inst.slave.set_real(vrs, values);
-            if inst.recorder.is_some() {
-                // the recording names what was set (the call wrapper skips fmi2SetReal)
-                let vars = inst.slave.variables();
-                let items: Vec<String> = vrs
-                    .iter()
-                    .zip(values)
-                    .map(|(v, x)| {
-                        let name = crate::variables::var_of(vars, *v).map_or("?", |w| w.name);
-                        format!("{name} = {x}")
-                    })
-                    .collect();
-                let (level, status) = if r.is_ok() {
-                    ("TRACE", "fmi2OK")
-                } else {
-                    ("WARN", "fmi2Error")
-                };
-                inst.record_text(
-                    level,
-                    format!("fmi2SetReal({}) -> {status}", items.join(", ")),
-                );
-            }
-            ok(r)
+            ok(set_reals_recorded(inst, "fmi2SetReal", vrs, values))
         })
     }
+}
+
+/// Set Real (Float64) values; with a recording, name what was set (the
+/// call wrapper does not record the setter itself). fmi2SetReal and
+/// fmi3SetFloat64 alike.
+pub fn set_reals_recorded(
+    inst: &mut Instance,
+    fname: &str,
+    vrs: &[u32],
+    values: &[f64],
+) -> Result<(), CallError> {
+    let r = inst.slave.set_real(vrs, values);
+    if inst.recorder.is_some() {
+        let vars = inst.slave.variables();
+        let items: Vec<String> = vrs
+            .iter()
+            .zip(values)
+            .map(|(v, x)| {
+                let name = crate::variables::var_of(vars, *v).map_or("?", |w| w.name);
+                format!("{name} = {x}")
+            })
+            .collect();
+        let (level, status) = if r.is_ok() {
+            ("TRACE", "OK")
+        } else {
+            ("WARN", "Error")
+        };
+        let std = &fname[..4];
+        inst.record_text(
+            level,
+            format!("{fname}({}) -> {std}{status}", items.join(", ")),
+        );
+    }
+    r
 }
 
 /// # Safety

@@ -137,6 +137,20 @@ const FMI3_ROWS: &[(&str, Mask, Option<Kind>)] = &[
     ),
     ("fmi3UpdateDiscreteStates", EVENT, None),
     ("fmi3EnterStepMode", EVENT, Some(Kind::CoSimulation)),
+    // FMI 3.0 §2.3.2: in Instantiated the getters read start values
+    ("fmi3GetFloat32", GET | INSTANTIATED, None),
+    ("fmi3GetFloat64", GET | INSTANTIATED, None),
+    ("fmi3GetInt8", GET | INSTANTIATED, None),
+    ("fmi3GetUInt8", GET | INSTANTIATED, None),
+    ("fmi3GetInt16", GET | INSTANTIATED, None),
+    ("fmi3GetUInt16", GET | INSTANTIATED, None),
+    ("fmi3GetInt32", GET | INSTANTIATED, None),
+    ("fmi3GetUInt32", GET | INSTANTIATED, None),
+    ("fmi3GetInt64", GET | INSTANTIATED, None),
+    ("fmi3GetUInt64", GET | INSTANTIATED, None),
+    ("fmi3GetBoolean", GET | INSTANTIATED, None),
+    ("fmi3GetString", GET | INSTANTIATED, None),
+    ("fmi3GetBinary", GET | INSTANTIATED, None),
 ];
 
 fn fmi3_row(fname: &str) -> Option<&'static (&'static str, Mask, Option<Kind>)> {

@@ -640,9 +640,7 @@ fn fmi3_functions_are_checked_against_their_fmi2_rows() {
     // the FMI 3.0 functions with an FMI 2.0 counterpart share its row
     for (three, two) in [
         ("fmi3DoStep", "fmi2DoStep"),
-        ("fmi3GetFloat64", "fmi2GetReal"),
         ("fmi3SetFloat64", "fmi2SetReal"),
-        ("fmi3GetInt32", "fmi2GetInteger"),
         ("fmi3GetContinuousStateDerivatives", "fmi2GetDerivatives"),
         ("fmi3DeserializeFMUState", "fmi2DeSerializeFMUstate"),
         ("fmi3Terminate", "fmi2Terminate"),
@@ -650,6 +648,21 @@ fn fmi3_functions_are_checked_against_their_fmi2_rows() {
         assert_eq!(row(three), two);
         assert_eq!(interface(three), interface(two), "{three}");
         for p in ALL_PHASES {
+            assert_eq!(allowed(three, p), allowed(two, p), "{three} in {p:?}");
+        }
+    }
+    // the FMI 3.0 getters also read start values in Instantiated (§2.3.2),
+    // which the FMI 2.0 rows refuse; elsewhere they follow them
+    for (three, two) in [
+        ("fmi3GetFloat64", "fmi2GetReal"),
+        ("fmi3GetInt32", "fmi2GetInteger"),
+        ("fmi3GetBoolean", "fmi2GetBoolean"),
+        ("fmi3GetString", "fmi2GetString"),
+    ] {
+        assert_eq!(row(three), two);
+        assert!(allowed(three, Phase::Instantiated), "{three}");
+        assert!(!allowed(two, Phase::Instantiated), "{two}");
+        for p in ALL_PHASES.into_iter().filter(|p| *p != Phase::Instantiated) {
             assert_eq!(allowed(three, p), allowed(two, p), "{three} in {p:?}");
         }
     }

@@ -133,7 +133,12 @@ pub unsafe extern "C" fn fmi3SetFloat64(
             // SAFETY: see above
             let vals = unsafe { slice(values, nValues, "values") }?;
             scalars("fmi3SetFloat64", nValueReferences, nValues)?;
-            ok(inst.slave.set_real(vrs, vals))
+            ok(crate::fmi2::get_set::set_reals_recorded(
+                inst,
+                "fmi3SetFloat64",
+                vrs,
+                vals,
+            ))
         },
     )
 }

@@ -175,8 +175,13 @@ int main(int argc, char **argv)
             fprintf(stderr, "a step from the wrong time was accepted\n");
             return 2;
         }
+        /* FMI 3.0 §2.3.1: after an fmi3Error the instance is Terminated: even
+           the valid next step is refused (fmi3Reset or fmi3FreeInstance remain) */
+        if (doStep(s, t, h, fmi3True, &event, &stop, &early, &last) != fmi3Error) {
+            fprintf(stderr, "the instance stepped on after an fmi3Error\n");
+            return 2;
+        }
     }
-    CHECK(terminate(s));
     freeInstance(s);
     dlclose(lib);
     printf("done\n");
