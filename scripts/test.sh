@@ -113,8 +113,13 @@ package check
 
 # ------------------------------------------------------------ fuzzing (when available)
 # Each fuzz target for 60 s from the committed corpus (docs/reliability.md).
-# Needs a nightly toolchain and cargo-fuzz: optional on a user's machine,
-# present on the development and CI machines.
+# Needs a nightly toolchain (libFuzzer's sanitizer runtime): with one,
+# cargo-fuzz is installed once (into ~/.cargo/bin, kept between runs);
+# without one, a user does not fuzz and is told so once.
+if cargo +nightly --version >/dev/null 2>&1 && ! cargo +nightly fuzz --version >/dev/null 2>&1; then
+    echo "test.sh: installing cargo-fuzz (once) for the fuzz targets"
+    cargo install --locked cargo-fuzz >/dev/null 2>&1 || echo "test.sh: cargo install cargo-fuzz failed"
+fi
 if cargo +nightly --version >/dev/null 2>&1 && cargo +nightly fuzz --version >/dev/null 2>&1; then
     (
         cd fuzz
@@ -127,5 +132,5 @@ if cargo +nightly --version >/dev/null 2>&1 && cargo +nightly fuzz --version >/d
         done
     )
 else
-    echo "test.sh: fuzzing skipped (needs: rustup toolchain install nightly; cargo install cargo-fuzz)"
+    echo "test.sh: fuzzing skipped: it needs a nightly toolchain (rustup toolchain install nightly); cargo-fuzz is then installed by this script"
 fi

@@ -1,5 +1,5 @@
-//! hydroservo: FMI 2.0 FMUs (co-simulation and Model Exchange) of two classic machine-tool
-//! hydraulic systems.
+//! hydroservo: FMI 2.0 and FMI 3.0 FMUs (co-simulation and Model Exchange,
+//! one binary) of two classic machine-tool hydraulic systems.
 //!
 //! - [`models::servo_valve`]: Oshima & Kanai (1958), the hydraulically
 //!   balanced two-stage servo valve.
@@ -10,12 +10,13 @@
 //!
 //! Layers: [`variables`] (the declarative table), [`model`] (the model trait),
 //! [`solver`] (RODAS4), [`simulation`] (FMI semantics in safe Rust),
-//! [`model_description`] (XML), [`recording`] (Rerun), [`fmi2`] (the C ABI,
-//! the only `unsafe`).
+//! [`model_description`], [`model_description3`], [`model_structure`] (the
+//! XMLs), [`recording`] (Rerun), [`fmi2`] and [`fmi3`] (the C ABIs, the
+//! only `unsafe`).
 
-// `unsafe` lives in `fmi2/` alone (it allows it there, with a SAFETY note
-// on every block, checked by clippy); every other module forbids it in its
-// own file (`#![forbid(unsafe_code)]`, which no inner `allow` can lift).
+// `unsafe` lives in `fmi2/` and `fmi3/` alone (allowed there, with a SAFETY
+// note on every block, checked by clippy); every other module forbids it in
+// its own file (`#![forbid(unsafe_code)]`, which no inner `allow` can lift).
 #![deny(unsafe_code)]
 
 pub mod autodiff;

@@ -1,7 +1,8 @@
-//! FMI 2.0 co-simulation semantics in safe Rust: the per-instance state
-//! machine, the set/get rules of each state, communication-time checks and
-//! FMU state snapshots. The `fmi2` module only converts C arguments and
-//! forwards here, so tests and Rust hosts get the same behaviour as C hosts.
+//! FMI semantics in safe Rust, co-simulation and Model Exchange: the
+//! per-instance state machine, the set/get rules of each state,
+//! communication-time checks and FMU state snapshots. The `fmi2` and `fmi3`
+//! modules only convert C arguments and forward here, so tests and Rust
+//! hosts get the same behaviour as C hosts.
 
 #![forbid(unsafe_code)]
 
@@ -45,6 +46,9 @@ pub enum Phase {
     Instantiated,
     InitializationMode,
     StepComplete,
+    /// The spec's `stepFailed`: never entered by this FMU (fmi2DoStep never
+    /// returns fmi2Discard; a failed step enters `Error`), kept so the state
+    /// table is the spec's and can be checked against it.
     StepFailed,
     Terminated,
     Error,

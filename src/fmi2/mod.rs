@@ -1,4 +1,4 @@
-//! The FMI 2.0 C ABI — the only `unsafe` code of the crate.
+//! The FMI 2.0 C ABI — with `fmi3/`, the only `unsafe` code of the crate.
 //!
 //! Raw C arguments are checked and converted once here, then handed to the
 //! safe [`crate::simulation::Simulation`] through [`crate::registry::Slave`].
