@@ -11,6 +11,7 @@
 
 #[path = "../../fmu/src/cargo_env.rs"]
 mod cargo_env;
+mod cli;
 mod debug;
 mod demo;
 mod fmi2;
@@ -26,45 +27,103 @@ mod ssp;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+const USAGE: &str = "usage: viewer <scenario> [--out DIR] [--no-open] [--no-fmu-recording]
+       viewer demo [SYSTEM.ssp] [--out DIR] [--no-open] [--no-fmu-recording]
+       viewer debug [SYSTEM.ssp|MODEL.fmu] [options]   (viewer debug --help)
+       viewer report valve|guide|all [options]         (viewer report --help)
+       viewer list                                     (the scenarios)";
+
+const HELP: &str = "A scenario (or the NC-axis demo) drives the built FMUs through the FMI ABI,
+writes <scenario>.rrd and opens it in the rerun viewer when there is one.
+
+  --out DIR            where the recording goes (default .)
+  --no-open            do not open the viewer, print the command
+  --no-fmu-recording   the FMUs do not record themselves (the scenario's own plots only)
+  SYSTEM.ssp           demo only: any SSP 1.0 archive (default target/fmu/NCAxis.ssp)
+  --help               this text";
+
+/// A scenario's command line.
+struct ScenarioArgs {
+    dir: PathBuf,
+    no_open: bool,
+    fmu_recording: bool,
+    ssp: Option<PathBuf>,
+}
+
+fn scenario_args(name: &str, args: &[String]) -> Result<ScenarioArgs, cli::Usage> {
+    use lexopt::prelude::*;
+    let mut a = ScenarioArgs {
+        dir: PathBuf::from("."),
+        no_open: false,
+        fmu_recording: true,
+        ssp: None,
+    };
+    let mut parser = lexopt::Parser::from_args(args);
+    while let Some(arg) = parser.next()? {
+        match arg {
+            Long("out") => a.dir = PathBuf::from(parser.value()?),
+            Long("no-open") => a.no_open = true,
+            Long("no-fmu-recording") => a.fmu_recording = false,
+            Long("help") | Short('h') => return Err(cli::Usage::Help),
+            Value(v)
+                if name == "demo" && a.ssp.is_none() && v.to_string_lossy().ends_with(".ssp") =>
+            {
+                a.ssp = Some(PathBuf::from(v));
+            }
+            other => return Err(other.unexpected().into()),
+        }
+    }
+    Ok(a)
+}
+
 fn main() -> ExitCode {
+    cli::quiet_on_broken_pipe(run)
+}
+
+fn run() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(name) = args.first().cloned() else {
-        eprintln!(
-            "usage: viewer <scenario> [--out DIR] [--no-open]; viewer demo [SYSTEM.ssp] [--no-fmu-recording]; `viewer list` shows the scenarios"
-        );
-        return ExitCode::FAILURE;
+        eprintln!("{USAGE}");
+        return ExitCode::from(2);
     };
-    if name == "debug" {
-        return debug::main(&args[1..]);
-    }
-    if name == "report" {
-        return report::main(&args[1..]);
-    }
-    if name == "list" {
-        for (n, d) in scenarios::NAMES {
-            println!("{n:18} {d}");
+    match name.as_str() {
+        "debug" => return debug::main(&args[1..]),
+        "report" => return report::main(&args[1..]),
+        "--help" | "-h" | "help" => {
+            println!("{USAGE}\n\n{HELP}");
+            return ExitCode::SUCCESS;
         }
-        return ExitCode::SUCCESS;
+        "list" => {
+            if let Some(extra) = args.get(1) {
+                eprintln!("viewer list: unexpected argument '{extra}'\n{USAGE}");
+                return ExitCode::from(2);
+            }
+            for (n, d) in scenarios::NAMES {
+                println!("{n:18} {d}");
+            }
+            return ExitCode::SUCCESS;
+        }
+        _ => {}
     }
-    let dir = args
-        .iter()
-        .position(|a| a == "--out")
-        .and_then(|i| args.get(i + 1))
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("."));
-    let no_open = args.iter().any(|a| a == "--no-open");
-    // `demo [SYSTEM.ssp]`: any SSP 1.0 archive (default target/fmu/NCAxis.ssp)
-    let ssp = args
-        .iter()
-        .skip(1)
-        .find(|a| a.ends_with(".ssp"))
-        .map(PathBuf::from);
+    if name != "demo" && !scenarios::NAMES.iter().any(|(n, _)| *n == name) {
+        eprintln!("viewer: unknown scenario or command '{name}' (`viewer list` shows the scenarios)\n{USAGE}");
+        return ExitCode::from(2);
+    }
+    let ScenarioArgs {
+        dir,
+        no_open,
+        fmu_recording,
+        ssp,
+    } = match scenario_args(&name, &args[1..]) {
+        Ok(a) => a,
+        Err(u) => return cli::exit(u, &format!("viewer {name}"), USAGE, HELP),
+    };
     if let Err(e) = std::fs::create_dir_all(&dir) {
         eprintln!("viewer: cannot create {}: {e}", dir.display());
         return ExitCode::FAILURE;
     }
     let mut out = out::Output::new(&name, &dir);
-    out.fmu_recording = !args.iter().any(|a| a == "--no-fmu-recording");
+    out.fmu_recording = fmu_recording;
     let summary = match scenarios::run(&name, &mut out, ssp.as_deref()) {
         Ok(s) => s,
         Err(e) => {

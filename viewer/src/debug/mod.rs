@@ -34,7 +34,21 @@ struct Args {
     connect: Option<String>,
 }
 
-fn parse_args(args: &[String]) -> Result<Args, String> {
+const USAGE: &str = "usage: viewer debug [SYSTEM.ssp|MODEL.fmu] [--script FILE] [--out DIR] [--checkpoint-every N] [--realtime [FACTOR]] [--connect rerun+http://HOST:PORT/proxy] [--help]";
+
+const HELP: &str =
+    "The co-simulation debugger over an SSP system (default target/fmu/NCAxis.ssp) or one FMU.
+
+  --script FILE           run the commands of FILE instead of the prompt
+  --out DIR               where the session's recordings go (default .)
+  --checkpoint-every N    automatic checkpoints every N steps (default 100)
+  --realtime [FACTOR]     pace the run at FACTOR simulated seconds per wall second (default 1)
+  --connect URL           stream to a running viewer, rerun+http://HOST:PORT/proxy
+  --help                  this text (the commands: `help` at the prompt, docs/debugger.md)";
+
+fn parse_args(args: &[String]) -> Result<Args, crate::cli::Usage> {
+    use crate::cli::Usage;
+    use lexopt::prelude::*;
     let mut a = Args {
         system: None,
         script: None,
@@ -43,52 +57,62 @@ fn parse_args(args: &[String]) -> Result<Args, String> {
         realtime: None,
         connect: None,
     };
-    let mut it = args.iter().peekable();
-    while let Some(x) = it.next() {
-        if x == "--realtime" {
-            // an optional factor: simulated seconds per wall second
-            let f = match it.peek().map(|v| v.parse::<f64>()) {
-                Some(Ok(f)) => {
-                    it.next();
-                    f
+    let mut parser = lexopt::Parser::from_args(args);
+    // `--realtime` takes an optional factor: the next argument if it is a number
+    let mut factor_may_follow = false;
+    while let Some(arg) = parser.next()? {
+        let after_realtime = std::mem::take(&mut factor_may_follow);
+        match arg {
+            Long("realtime") => {
+                let f = match parser.optional_value() {
+                    Some(v) => v.to_string_lossy().parse::<f64>().unwrap_or(f64::NAN),
+                    None => {
+                        factor_may_follow = true;
+                        1.0
+                    }
+                };
+                if !(f.is_finite() && f > 0.0) {
+                    return Err(Usage::Bad(format!(
+                        "--realtime {f}: the factor must be a positive number"
+                    )));
                 }
-                _ => 1.0,
-            };
-            if !(f.is_finite() && f > 0.0) {
-                return Err(format!(
-                    "--realtime {f}: the factor must be a positive number"
-                ));
+                a.realtime = Some(f);
             }
-            a.realtime = Some(f);
-            continue;
-        }
-        let mut value = |flag: &str| {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{flag} needs a value"))
-        };
-        match x.as_str() {
-            "--script" => a.script = Some(PathBuf::from(value("--script")?)),
-            "--out" => a.out = PathBuf::from(value("--out")?),
-            "--connect" => {
-                let url = value("--connect")?;
+            Value(v) if after_realtime && v.to_string_lossy().parse::<f64>().is_ok() => {
+                let f: f64 = v.to_string_lossy().parse().unwrap_or(f64::NAN);
+                if !(f.is_finite() && f > 0.0) {
+                    return Err(Usage::Bad(format!(
+                        "--realtime {f}: the factor must be a positive number"
+                    )));
+                }
+                a.realtime = Some(f);
+            }
+            Long("script") => a.script = Some(PathBuf::from(parser.value()?)),
+            Long("out") => a.out = PathBuf::from(parser.value()?),
+            Long("connect") => {
+                let url = parser.value()?.to_string_lossy().into_owned();
                 if !url.starts_with("rerun+http://") {
-                    return Err(format!(
+                    return Err(Usage::Bad(format!(
                         "--connect {url}: a viewer's URL is rerun+http://HOST:PORT/proxy"
-                    ));
+                    )));
                 }
                 a.connect = Some(url);
             }
-            "--checkpoint-every" => {
-                let v = value("--checkpoint-every")?;
-                a.every =
-                    v.parse().ok().filter(|&k| k > 0).ok_or_else(|| {
-                        format!("--checkpoint-every: '{v}' is not a positive count")
-                    })?;
+            Long("checkpoint-every") => {
+                let v = parser.value()?.to_string_lossy().into_owned();
+                a.every = v.parse().ok().filter(|&k| k > 0).ok_or_else(|| {
+                    Usage::Bad(format!("--checkpoint-every: '{v}' is not a positive count"))
+                })?;
             }
-            f if f.starts_with("--") => return Err(format!("unknown option {f}")),
-            p if a.system.is_none() => a.system = Some(PathBuf::from(p)),
-            p => return Err(format!("one system only ('{p}' is a second one)")),
+            Long("help") | Short('h') => return Err(Usage::Help),
+            Value(p) if a.system.is_none() => a.system = Some(PathBuf::from(p)),
+            Value(p) => {
+                return Err(Usage::Bad(format!(
+                    "one system only ('{}' is a second one)",
+                    p.to_string_lossy()
+                )))
+            }
+            other => return Err(Usage::Bad(other.unexpected().to_string())),
         }
     }
     Ok(a)
@@ -185,7 +209,11 @@ fn live_viewer(connect: Option<&str>) -> Option<String> {
 }
 
 pub fn main(args: &[String]) -> ExitCode {
-    match run(args) {
+    let a = match parse_args(args) {
+        Ok(a) => a,
+        Err(u) => return crate::cli::exit(u, "viewer debug", USAGE, HELP),
+    };
+    match run(a) {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::FAILURE,
         Err(e) => {
@@ -196,8 +224,7 @@ pub fn main(args: &[String]) -> ExitCode {
 }
 
 /// Ok(all commands succeeded).
-fn run(args: &[String]) -> Result<bool, String> {
-    let a = parse_args(args)?;
+fn run(a: Args) -> Result<bool, String> {
     let path = match &a.system {
         Some(p) => p.clone(),
         None => {

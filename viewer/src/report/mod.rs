@@ -33,7 +33,11 @@ const USAGE: &str =
 const REPORTS: [(&str, &str); 2] = [("valve", "ServoValve"), ("guide", "HydrostaticGuide")];
 
 pub fn main(args: &[String]) -> ExitCode {
-    match run(args) {
+    let o = match options(args) {
+        Ok(o) => o,
+        Err(u) => return crate::cli::exit(u, "viewer report", USAGE, HELP),
+    };
+    match run(o) {
         Ok(lines) => {
             for l in lines {
                 println!("{l}");
@@ -48,49 +52,62 @@ pub fn main(args: &[String]) -> ExitCode {
 }
 
 struct Options {
+    /// The report word given (valve, guide, all) and the models it measures.
+    word: String,
     which: Vec<&'static str>,
     out: PathBuf,
     fmus: Vec<PathBuf>,
     sets: Vec<String>,
 }
 
-fn options(args: &[String]) -> Result<Options, String> {
-    let what = args.first().ok_or(USAGE)?;
-    let which: Vec<&'static str> = match what.as_str() {
-        "all" => REPORTS.iter().map(|r| r.1).collect(),
-        w => vec![
-            REPORTS
-                .iter()
-                .find(|r| r.0 == w)
-                .ok_or_else(|| format!("unknown report '{w}'; {USAGE}"))?
-                .1,
-        ],
-    };
+const HELP: &str =
+    "ISO 10770-1 style valve report, guide stiffness report, or both, measured through the FMI ABI.
+
+  --fmu PATH             report on this FMU (repeatable; default the built target/fmu archives)
+  --set NAME=VALUE[UNIT] a parameter changed for the report (repeatable), e.g. --set p_S=50kgf/cm2
+  --out DIR              where the HTML, CSVs and recording go (default .)
+  --help                 this text";
+
+fn options(args: &[String]) -> Result<Options, crate::cli::Usage> {
+    use crate::cli::Usage;
+    use lexopt::prelude::*;
+    let mut which = None;
     let mut o = Options {
-        which,
+        word: String::new(),
+        which: Vec::new(),
         out: PathBuf::from("."),
         fmus: Vec::new(),
         sets: Vec::new(),
     };
-    let mut it = args[1..].iter();
-    while let Some(a) = it.next() {
-        let mut value = || {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{a} needs a value; {USAGE}"))
-        };
-        match a.as_str() {
-            "--out" => o.out = PathBuf::from(value()?),
-            "--fmu" => o.fmus.push(PathBuf::from(value()?)),
-            "--set" => o.sets.push(value()?),
-            _ => return Err(format!("unknown option '{a}'; {USAGE}")),
+    let mut parser = lexopt::Parser::from_args(args);
+    while let Some(arg) = parser.next()? {
+        match arg {
+            Long("out") => o.out = PathBuf::from(parser.value()?),
+            Long("fmu") => o.fmus.push(PathBuf::from(parser.value()?)),
+            Long("set") => o.sets.push(parser.value()?.to_string_lossy().into_owned()),
+            Long("help") | Short('h') => return Err(Usage::Help),
+            Value(w) if which.is_none() => {
+                let w = w.to_string_lossy().into_owned();
+                o.word = w.clone();
+                which = Some(match w.as_str() {
+                    "all" => REPORTS.iter().map(|r| r.1).collect(),
+                    _ => vec![
+                        REPORTS
+                            .iter()
+                            .find(|r| r.0 == w)
+                            .ok_or_else(|| Usage::Bad(format!("unknown report '{w}'")))?
+                            .1,
+                    ],
+                });
+            }
+            other => return Err(other.unexpected().into()),
         }
     }
+    o.which = which.ok_or_else(|| Usage::Bad("which report: valve, guide or all".into()))?;
     Ok(o)
 }
 
-fn run(args: &[String]) -> Result<Vec<String>, String> {
-    let o = options(args)?;
+fn run(o: Options) -> Result<Vec<String>, String> {
     std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
     // every --fmu names its model in its modelDescription.xml
     let mut given: Vec<(PathBuf, Fmu)> = Vec::new();
@@ -109,7 +126,7 @@ fn run(args: &[String]) -> Result<Vec<String>, String> {
             return Err(format!(
                 "{}: is a {model} FMU; `report {}` measures {}",
                 path.display(),
-                args[0],
+                o.word,
                 o.which.join(", ")
             ));
         }

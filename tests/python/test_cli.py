@@ -1,0 +1,89 @@
+"""The command lines (viewer, fmu packager): --help shows the real options
+and exits 0; an unknown flag or a stray argument is named, with the usage
+line, exit 2 (nothing runs); a reader that goes away ends a command quietly
+and leaves its recordings closed."""
+
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+from conftest import FMU_DIR
+from recording_util import verify, viewer_binary
+
+
+def fmu_binary():
+    p = viewer_binary()
+    return p.parent / "fmu" if p else None
+
+
+def run(binary, *args):
+    env = {**os.environ, "HYDROSERVO_FMU_DIR": str(FMU_DIR)}
+    return subprocess.run([str(binary), *args], capture_output=True, text=True, env=env, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def viewer():
+    v = viewer_binary()
+    if v is None:
+        pytest.fail("viewer binary missing: cargo build --release --workspace")
+    return v
+
+
+@pytest.mark.parametrize("args, named", [
+    (["demo", "--no-fmu-recordin"], "--no-fmu-recordin"),  # a typo of a real flag
+    (["demo", "extra.txt"], "extra.txt"),
+    (["valve-step", "x.ssp"], "x.ssp"),
+    (["nosuch"], "nosuch"),
+    (["list", "x"], "x"),
+    (["debug", "--nope"], "--nope"),
+    (["debug", "a.ssp", "b.ssp"], "b.ssp"),
+    (["report", "valve", "--bogus"], "--bogus"),
+    (["report", "pump"], "pump"),
+])
+def test_a_wrong_command_line_is_refused_by_name(viewer, args, named, tmp_path):
+    r = run(viewer, *args, "--out", str(tmp_path)) if args[0] != "list" else run(viewer, *args)
+    assert r.returncode == 2, (args, r.returncode, r.stdout, r.stderr)
+    assert named in r.stderr and "usage:" in r.stderr, r.stderr
+    assert list(tmp_path.iterdir()) == [], "nothing ran"
+
+
+@pytest.mark.parametrize("args, option", [
+    (["--help"], "--no-fmu-recording"),
+    (["demo", "--help"], "SYSTEM.ssp"),
+    (["debug", "--help"], "--checkpoint-every"),
+    (["report", "--help"], "--set NAME=VALUE[UNIT]"),
+])
+def test_help_lists_the_real_options(viewer, args, option):
+    r = run(viewer, *args)
+    assert r.returncode == 0 and option in r.stdout and r.stdout.startswith("usage:"), r.stdout
+
+
+def test_the_packager_refuses_what_it_does_not_know():
+    fmu = fmu_binary()
+    assert fmu is not None and fmu.exists()
+    r = run(fmu, "--no-dem")
+    assert r.returncode == 2 and "--no-dem" in r.stderr and "usage:" in r.stderr, r.stderr
+    r = run(fmu, "--help")
+    assert r.returncode == 0 and "--write-xml" in r.stdout
+
+
+def test_a_closed_pipe_ends_the_debugger_quietly_with_its_recordings_closed(viewer, tmp_path):
+    # 3000 prints are more than a pipe holds: the debugger meets EPIPE
+    script = tmp_path / "many.hsdbg"
+    script.write_text("print axis.x_table\n" * 3000)
+    out = tmp_path / "out"
+    env = {**os.environ, "HYDROSERVO_FMU_DIR": str(FMU_DIR)}
+    p = subprocess.Popen([str(viewer), "debug", "--script", str(script), "--out", str(out)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    p.stdout.readline()
+    p.stdout.close()  # as `| head -1` does
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=300) == 0, err
+    assert "panicked" not in err, err
+    files = sorted(pathlib.Path(out).glob("*.rrd"))
+    assert files
+    for f in files:
+        code, msg = verify(f)
+        assert code == 0, (f.name, msg)
