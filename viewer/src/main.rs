@@ -15,6 +15,7 @@ mod cli;
 mod debug;
 mod demo;
 mod fmi2;
+mod guide_linear;
 mod host;
 mod master;
 mod measure;
@@ -23,6 +24,7 @@ mod out;
 mod report;
 mod scenarios;
 mod ssp;
+mod units;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -4,6 +4,22 @@
 use crate::host::{Fmu, Param};
 use std::f64::consts::PI;
 
+/// A phase in degrees continued from the previous one of a sequence (no
+/// jump of more than 180° between neighbours); `prev` is then this one.
+/// The one unwrapping of the scenarios and the reports.
+pub fn unwrap_deg(prev: &mut Option<f64>, mut a: f64) -> f64 {
+    if let Some(p) = *prev {
+        while a - p > 180.0 {
+            a -= 360.0;
+        }
+        while a - p < -180.0 {
+            a += 360.0;
+        }
+    }
+    *prev = Some(a);
+    a
+}
+
 /// A complex number (amplitude and phase of a fitted sine).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct C {

@@ -11,8 +11,7 @@ use rerun::blueprint::{
 use std::f64::consts::PI;
 use std::path::Path;
 
-const KGF: f64 = 9.80665;
-const KGF_CM2: f64 = 98_066.5;
+use crate::units::{KGF, KGF_CM2};
 const BLUE: [u8; 4] = [70, 130, 230, 255];
 const ORANGE: [u8; 4] = [240, 150, 40, 255];
 const GREEN: [u8; 4] = [60, 190, 90, 255];
@@ -319,11 +318,11 @@ fn bode_charts(rec: &rerun::RecordingStream, pts: &[(f64, C)], b: &Bode) -> Resu
     let xt: Vec<(f64, String)> = decades.iter().map(|d| (*d, format!("{d} Hz"))).collect();
     let curve = |g: &dyn Fn(f64) -> C, ph: bool| -> Vec<(f64, f64)> {
         let mut v = Vec::new();
-        let mut prev = 0.0f64;
+        let mut prev = Some(0.0f64);
         for k in 0..=200 {
             let f = fr.0 * (fr.1 / fr.0).powf(k as f64 / 200.0);
             let z = g(f);
-            let a = unwrap_deg(&mut prev, z.arg_deg());
+            let a = crate::measure::unwrap_deg(&mut prev, z.arg_deg());
             v.push((f, if ph { a } else { z.db() }));
         }
         v
@@ -349,11 +348,11 @@ fn bode_charts(rec: &rerun::RecordingStream, pts: &[(f64, C)], b: &Bode) -> Resu
         if let Some((name, g)) = b.simple {
             chart.line(name, &curve(g, ph), ORANGE)?;
         }
-        let mut prev = 0.0f64;
+        let mut prev = Some(0.0f64);
         let meas: Vec<(f64, f64)> = pts
             .iter()
             .map(|(f, g)| {
-                let a = unwrap_deg(&mut prev, g.arg_deg());
+                let a = crate::measure::unwrap_deg(&mut prev, g.arg_deg());
                 (*f, if ph { a } else { g.db() })
             })
             .collect();
@@ -451,19 +450,16 @@ fn guide_bode(out: &mut Output) -> Result<String, String> {
     }
     inst.finish()?;
     let mut th = fmu.start("theory", &open, 1.0)?;
-    let (k1, t1, a, b, c) = (
-        th.get("lin_K1")?,
-        th.get("lin_T1")?,
-        th.get("lin_A")?,
-        th.get("lin_B")?,
-        th.get("lin_C")?,
-    );
-    th.finish()?;
-    let g1 = move |f: f64| C::new(k1, 0.0).div(C::new(1.0, 2.0 * PI * f * t1));
-    let g2 = move |f: f64| {
-        let w = 2.0 * PI * f;
-        C::new(1.0, 0.0).div(C::new(c - a * w * w, b * w))
+    let lin = crate::guide_linear::GuideLinear {
+        k1: th.get("lin_K1")?,
+        t1: th.get("lin_T1")?,
+        a: th.get("lin_A")?,
+        b: th.get("lin_B")?,
+        c: th.get("lin_C")?,
     };
+    th.finish()?;
+    let g1 = move |f: f64| lin.g1(f);
+    let g2 = move |f: f64| lin.g2(f);
     let mut p1 = Vec::new();
     let mut p2 = Vec::new();
     for f in [0.1, 0.3, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0] {
@@ -518,13 +514,4 @@ fn guide_bode(out: &mut Output) -> Result<String, String> {
         .chain(p2.iter().map(|(f, m)| (m.db() - g2(*f).db()).abs()))
         .fold(0.0, f64::max);
     Ok(format!("largest gain error against G1/G2: {worst:.2} dB"))
-}
-
-/// A phase in degrees continued from the previous one (no jump up by 360°).
-fn unwrap_deg(prev: &mut f64, mut a: f64) -> f64 {
-    while a - *prev > 180.0 {
-        a -= 360.0;
-    }
-    *prev = a;
-    a
 }

@@ -10,79 +10,10 @@ use super::plot::{Plot, Series, Style};
 use super::sine::{sine_response, SineTest};
 use crate::host::Param;
 use crate::measure::C;
-use std::f64::consts::PI;
 
 const UM: f64 = 1e-6;
 
-/// The paper's linear model, from the FMU's calculated parameters
-/// (`lin_K1`, `lin_T1`, `lin_A`, `lin_B`, `lin_C`; the model's own
-/// linearisation at its operating point).
-#[derive(Clone, Copy)]
-struct Linear {
-    k1: f64,
-    t1: f64,
-    a: f64,
-    b: f64,
-    c: f64,
-}
-
-impl Linear {
-    fn g1(&self, f: f64) -> C {
-        C::new(self.k1, 0.0).div(C::new(1.0, 2.0 * PI * f * self.t1))
-    }
-    fn g2(&self, f: f64) -> C {
-        let w = 2.0 * PI * f;
-        C::new(1.0, 0.0).div(C::new(self.c - self.a * w * w, self.b * w))
-    }
-    /// Guide-error transmissibility h/w: (B s + C)/D with the spool held,
-    /// (B s + C)/(D + L) closed loop (D = A s² + B s + C, L = K1/(T1 s + 1);
-    /// the film terms act on h − w, the detector on h).
-    fn transmissibility(&self, f: f64, closed: bool) -> C {
-        let w = 2.0 * PI * f;
-        let d = C::new(self.c - self.a * w * w, self.b * w);
-        let film = C::new(self.c, self.b * w);
-        let l = if closed { self.g1(f) } else { C::new(0.0, 0.0) };
-        film.div(C::new(d.re + l.re, d.im + l.im))
-    }
-    /// The closed-loop step of z_ref: K1/((T1 s + 1)(A s² + B s + C) + K1),
-    /// integrated (RK4, 20 µs) and sampled at `t`.
-    fn z_step(&self, amp: f64, t: &[f64]) -> Vec<f64> {
-        // (T1 s + 1)(A s² + B s + C) = a3 s³ + a2 s² + a1 s + a0
-        let (a3, a2, a1, a0) = (
-            self.t1 * self.a,
-            self.t1 * self.b + self.a,
-            self.t1 * self.c + self.b,
-            self.c + self.k1,
-        );
-        let rhs = |x: [f64; 3]| {
-            [
-                x[1],
-                x[2],
-                (self.k1 * amp - a0 * x[0] - a1 * x[1] - a2 * x[2]) / a3,
-            ]
-        };
-        let (mut x, mut tc, dt): ([f64; 3], f64, f64) = ([0.0; 3], 0.0, 2e-5);
-        let mut out = Vec::with_capacity(t.len());
-        for &ti in t {
-            while tc < ti - 1e-12 {
-                let h = dt.min(ti - tc);
-                let add = |x: [f64; 3], k: [f64; 3], s: f64| {
-                    [x[0] + s * k[0], x[1] + s * k[1], x[2] + s * k[2]]
-                };
-                let k1 = rhs(x);
-                let k2 = rhs(add(x, k1, h / 2.0));
-                let k3 = rhs(add(x, k2, h / 2.0));
-                let k4 = rhs(add(x, k3, h));
-                for i in 0..3 {
-                    x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-                }
-                tc += h;
-            }
-            out.push(x[0]);
-        }
-        out
-    }
-}
+use crate::guide_linear::GuideLinear as Linear;
 
 fn linear(b: &mut Bench) -> Result<Linear, String> {
     let mut th = b.start("theory", &[], 1.0, false)?;
@@ -220,7 +151,7 @@ fn static_stiffness(b: &mut Bench, page: &mut Page, lin: &Linear) -> Result<(), 
          to a fresh instance and held 1.5 s (1 ms steps); the settled change of the film \
          thickness H_film, closed loop (the detector drives the spool) and with the spool held \
          (closed_loop = false). Stiffness: load over film change (secant from no extra load).",
-        w / 9.80665
+        w / crate::units::KGF
     ));
     let fracs = [0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0];
     let (mut cl, mut ol, mut ratio) = (vec![(0.0, 0.0)], vec![(0.0, 0.0)], Vec::new());
@@ -254,7 +185,7 @@ fn static_stiffness(b: &mut Bench, page: &mut Page, lin: &Linear) -> Result<(), 
             "",
         );
         rows.push(vec![
-            format!("+{pct} % ({:.2} kgf)", frac * w / 9.80665),
+            format!("+{pct} % ({:.2} kgf)", frac * w / crate::units::KGF),
             format!("{:+.4} µm", dc / UM),
             format!("{:+.3} µm", dop / UM),
             format!("{kc:.1} N/µm"),

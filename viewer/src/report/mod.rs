@@ -16,7 +16,6 @@ mod page;
 mod plot;
 mod sine;
 mod valve;
-mod valve_dynamic;
 
 use crate::host::{fmu_dir, Fmu, Param};
 use crate::model_description::VarType;

@@ -2,13 +2,13 @@
 //! torque motor's own figures (flapper resonance, hysteresis loop) and the
 //! table of the paper's figures against the model's.
 
-use super::bench::Bench;
-use super::charact::{self, frequency_at, split_branches};
-use super::page::Page;
-use super::plot::{Plot, Series, Style};
-use super::sine::{sine_response, SineTest};
-use super::valve::{dither, hold_mean, ports, DP_RATED, I_RATED, KGF_CM2, L_MIN, MA};
+use super::conditions::{dither, hold_mean, ports, DP_RATED, I_RATED, KGF_CM2, L_MIN, MA};
 use crate::host::Param;
+use crate::report::bench::Bench;
+use crate::report::charact::{self, frequency_at, split_branches};
+use crate::report::page::Page;
+use crate::report::plot::{Plot, Series, Style};
+use crate::report::sine::{sine_response, SineTest};
 
 /// The valve's own tests: 0.5 ms at most, 2 + 3 periods at least.
 pub const VALVE_SINE: SineTest = SineTest {
@@ -35,20 +35,10 @@ fn sine_gain(
 
 /// Unwrap a phase sequence in degrees (no jump above 180° between points).
 fn unwrap(ph: &[f64]) -> Vec<f64> {
-    let mut out: Vec<f64> = Vec::with_capacity(ph.len());
-    for &p in ph {
-        let mut q = p;
-        if let Some(&prev) = out.last() {
-            while q - prev > 180.0 {
-                q -= 360.0;
-            }
-            while q - prev < -180.0 {
-                q += 360.0;
-            }
-        }
-        out.push(q);
-    }
-    out
+    let mut prev = None;
+    ph.iter()
+        .map(|&p| crate::measure::unwrap_deg(&mut prev, p))
+        .collect()
 }
 
 const FREQS: [f64; 16] = [

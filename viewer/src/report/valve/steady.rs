@@ -1,58 +1,20 @@
-//! The servo valve's test report, after ISO 10770-1: the static tests
-//! (rated flow, no-load flow curve, threshold, blocked-port pressure gain and
-//! leakage, pressure–flow family, supply-pressure sensitivity) here, the
-//! dynamic ones and the paper comparison in `valve_dynamic.rs`.
+//! The servo valve's static tests, after ISO 10770-1: rated flow, no-load
+//! flow curve, threshold, blocked-port pressure gain and leakage,
+//! pressure–flow family, supply-pressure sensitivity.
 
-use super::bench::Bench;
-use super::charact::{self, fit_line, within};
-use super::page::Page;
-use super::plot::{Plot, Series, Style};
-use crate::host::{Instance, Param};
-
-pub const MA: f64 = 1e-3;
-pub const BAR: f64 = 1e5;
-pub const KGF_CM2: f64 = 98_066.5;
-pub const L_MIN: f64 = 1.0 / 60_000.0;
-/// rated current (the paper's full scale, section 4)
-pub const I_RATED: f64 = 20.0 * MA;
-/// ISO 10770-1 rated valve pressure drop
-pub const DP_RATED: f64 = 70.0 * BAR;
-/// the paper's dither (section 5)
-pub const DITHER: f64 = 3.0 * MA;
-
-/// The valve's port pressures for supply `ps`, tank 0 and load pressure
-/// `pl` = p_A − p_B (symmetric: p_A + p_B = p_S).
-pub fn ports(ps: f64, pl: f64) -> Vec<(&'static str, Param)> {
-    vec![
-        ("p_S", Param::Real(ps)),
-        ("p_T", Param::Real(0.0)),
-        ("p_A", Param::Real(0.5 * (ps + pl))),
-        ("p_B", Param::Real(0.5 * (ps - pl))),
-    ]
-}
-
-pub fn dither(on: bool) -> (&'static str, Param) {
-    (
-        "dither_amplitude",
-        Param::Real(if on { DITHER } else { 0.0 }),
-    )
-}
-
-/// Mean of `what` over `n` steps of `h` at constant inputs.
-pub fn hold_mean(inst: &mut Instance, what: &str, n: usize, h: f64) -> Result<f64, String> {
-    let mut s = 0.0;
-    for _ in 0..n {
-        inst.step(h)?;
-        s += inst.get(what)?;
-    }
-    Ok(s / n as f64)
-}
+use super::conditions::{dither, hold_mean, ports, BAR, DP_RATED, I_RATED, KGF_CM2, L_MIN, MA};
+use crate::host::Instance;
+use crate::report::bench::Bench;
+use crate::report::charact::{self, fit_line, within};
+use crate::report::page::Page;
+use crate::report::plot::{Plot, Series, Style};
 
 /// What the static tests share: the rated flow measured first.
 pub struct Rated {
     pub q_rated: f64,
 }
 
+/// The static tests, in the report's order.
 pub fn report(b: &mut Bench, page: &mut Page) -> Result<(), String> {
     let rated = rated_flow(b, page)?;
     flow_curves(b, page, &rated)?;
@@ -60,7 +22,6 @@ pub fn report(b: &mut Bench, page: &mut Page) -> Result<(), String> {
     pressure_gain(b, page)?;
     pressure_flow(b, page)?;
     supply_sensitivity(b, page)?;
-    super::valve_dynamic::report(b, page)?;
     Ok(())
 }
 
