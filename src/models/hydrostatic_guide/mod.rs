@@ -5,6 +5,7 @@
 //! displacement y and velocity, and the pressures P2, P2′, P3 (states only when
 //! `compressible`; otherwise solved from continuity at every evaluation).
 
+mod calibration;
 pub mod coefficients;
 pub mod detector;
 pub mod pad;

@@ -1,7 +1,6 @@
-//! HydrostaticGuide parameters (Table 1 in SI) and the operating-point
-//! calibration of the free quantities.
+//! HydrostaticGuide parameters (Table 1 in SI); the operating-point
+//! calibration of the free quantities is `calibration.rs`.
 
-use super::detector;
 use super::variables::G;
 use crate::variables::Store;
 use serde::{Deserialize, Serialize};
@@ -71,11 +70,12 @@ impl GuideParams {
         )
     }
 
-    /// Read Table 1 from the store and calibrate at supply `ps`.
-    pub fn from_store(s: &Store) -> Result<Self, String> {
+    /// Table 1 from the store, the calibrated quantities still 0
+    /// (`calibration.rs` fills them: `GuideParams::from_store`).
+    pub(super) fn uncalibrated(s: &Store) -> Self {
         let r = |v: G| s.real(v as u32);
         let g = r(G::g_paper);
-        let mut p = GuideParams {
+        GuideParams {
             closed_loop: s.boolean(G::closed_loop as u32),
             extrapolate_w: s.boolean(G::extrapolate_w_guide as u32),
             waviness: [
@@ -121,52 +121,11 @@ impl GuideParams {
             preload: 0.0,
             alpha3: 0.0,
             kappa: 0.0,
-        };
-        p.calibrate()?;
-        Ok(p)
+        }
     }
 
     /// Pocket pad area A4 = π R40² (eq. (25)).
     pub fn a4(&self) -> f64 {
         PI * self.r40 * self.r40
-    }
-
-    /// The operating point X0, Y0, H0, P30: detector balances, spool preload,
-    /// port coefficient and κ (docs/hydrostatic_guide.md explains each choice).
-    fn calibrate(&mut self) -> Result<(), String> {
-        let ps = self.ps_cal;
-        if self.massless_spool && self.compressible {
-            return Err("massless_spool = true needs compressible = false: with compressible spool chambers the face pressures are states and a massless spool has no velocity of its own (set one of the two to false)".into());
-        }
-        if self.p30 >= ps {
-            return Err(format!(
-                "P30 = {} Pa must be below the supply {ps} Pa",
-                self.p30
-            ));
-        }
-        if self.lift_stop <= self.h0 {
-            return Err(format!(
-                "lift_stop = {} m must exceed the operating film H0 = {} m",
-                self.lift_stop, self.h0
-            ));
-        }
-        if self.r2i >= self.r20 || self.r4i >= self.r40 {
-            return Err("inner radii must be below the outer radii (R2i < R20, R4i < R40)".into());
-        }
-        // balances at X0 with the spool at rest (leakage included)
-        self.p20 = detector::left_pressure(self, ps, self.x0, 0.0).0;
-        self.p20p = detector::right_pressure(self, ps, 0.0).0;
-        let (p20, p20p, _) = detector::face_pressures(self, ps, self.x0, 0.0);
-        self.p20 = p20;
-        self.p20p = p20p;
-        self.preload = self.a1 * (self.p20 - self.p20p);
-        // Q3(Y0, P30) = Q4(H0, P30)
-        let q4 = super::pad::film_flow(self, self.h0, self.p30);
-        self.alpha3 = q4 / (2.0 * self.a * self.y0 * (2.0 * (ps - self.p30) / self.rho).sqrt());
-        self.kappa = self.weight / (self.a4() * self.p30);
-        if !(self.p20.is_finite() && self.alpha3.is_finite() && self.kappa.is_finite()) {
-            return Err("operating-point calibration failed (non-finite values)".into());
-        }
-        Ok(())
     }
 }
