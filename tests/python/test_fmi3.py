@@ -285,6 +285,25 @@ def test_time_event_ends_the_step_exactly_and_asks_for_event_mode(tmp_path):
     s.freeInstance()
 
 
+def _logged_valve(tmp_path, cls, name):
+    """An instantiated FMI 3.0 ServoValve (FMU3Slave or FMU3Model) whose log
+    messages are collected as (status, text): (instance, md, messages)."""
+    path = FMI3_DIR / "ServoValve.fmu"
+    md = read_model_description(str(path))
+    unzipped = extract(str(path), str(tmp_path / name))
+    messages = []
+
+    def log(env, status, category, message):
+        messages.append((status, message.decode()))
+
+    ident = (md.coSimulation if cls is FMU3Slave else md.modelExchange).modelIdentifier
+    inst = cls(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=ident, instanceName=name)
+    inst.instantiate(logMessage=log)
+    # the callback must live as long as the instance
+    inst._hydroservo_log = log
+    return inst, md, messages
+
+
 def test_fmi3_bad_calls_are_refused_with_the_reason_and_change_nothing(tmp_path):
     """NULL, NaN, a fixed parameter after initialisation, a corrupt
     serialized state, a derivative of a non-output — each fmi3Error with the
@@ -295,17 +314,7 @@ def test_fmi3_bad_calls_are_refused_with_the_reason_and_change_nothing(tmp_path)
 
     from fmpy.fmi1 import FMICallException
 
-    path = FMI3_DIR / "ServoValve.fmu"
-    md = read_model_description(str(path))
-    unzipped = extract(str(path), str(tmp_path / "bad3"))
-    messages = []
-
-    def log(env, status, category, message):
-        messages.append((status, message.decode()))
-
-    s = FMU3Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="bad3")
-    s.instantiate(logMessage=log)
+    s, md, messages = _logged_valve(tmp_path, FMU3Slave, "bad3")
     vr = {v.name: v.valueReference for v in md.modelVariables}
     s.enterInitializationMode(startTime=0.0)
     s.exitInitializationMode()
@@ -349,17 +358,7 @@ def test_set_time_before_the_start_time_is_refused(tmp_path):
     from fmpy.fmi1 import FMICallException
     from fmpy.fmi3 import FMU3Model
 
-    path = FMI3_DIR / "ServoValve.fmu"
-    md = read_model_description(str(path))
-    unzipped = extract(str(path), str(tmp_path / "t3"))
-    messages = []
-
-    def log(env, status, category, message):
-        messages.append((status, message.decode()))
-
-    m = FMU3Model(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.modelExchange.modelIdentifier,
-                  instanceName="t3")
-    m.instantiate(logMessage=log)
+    m, _, messages = _logged_valve(tmp_path, FMU3Model, "t3")
     m.enterInitializationMode(startTime=0.0)
     m.exitInitializationMode()
     m.enterContinuousTimeMode()

@@ -17,6 +17,17 @@ pub struct GuideLinear {
 }
 
 impl GuideLinear {
+    /// The model's coefficients (`lin_K1`, `lin_T1`, `lin_A`, `lin_B`,
+    /// `lin_C`, calculated parameters) read from an initialised instance.
+    pub fn read(inst: &mut crate::host::Instance) -> Result<Self, String> {
+        Ok(GuideLinear {
+            k1: inst.get("lin_K1")?,
+            t1: inst.get("lin_T1")?,
+            a: inst.get("lin_A")?,
+            b: inst.get("lin_B")?,
+            c: inst.get("lin_C")?,
+        })
+    }
     pub fn g1(&self, f: f64) -> C {
         C::new(self.k1, 0.0).div(C::new(1.0, 2.0 * PI * f * self.t1))
     }

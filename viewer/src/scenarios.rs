@@ -450,13 +450,7 @@ fn guide_bode(out: &mut Output) -> Result<String, String> {
     }
     inst.finish()?;
     let mut th = fmu.start("theory", &open, 1.0)?;
-    let lin = crate::guide_linear::GuideLinear {
-        k1: th.get("lin_K1")?,
-        t1: th.get("lin_T1")?,
-        a: th.get("lin_A")?,
-        b: th.get("lin_B")?,
-        c: th.get("lin_C")?,
-    };
+    let lin = crate::guide_linear::GuideLinear::read(&mut th)?;
     th.finish()?;
     let g1 = move |f: f64| lin.g1(f);
     let g2 = move |f: f64| lin.g2(f);

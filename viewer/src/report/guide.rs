@@ -17,13 +17,7 @@ use crate::guide_linear::GuideLinear as Linear;
 
 fn linear(b: &mut Bench) -> Result<Linear, String> {
     let mut th = b.start("theory", &[], 1.0, false)?;
-    let l = Linear {
-        k1: th.get("lin_K1")?,
-        t1: th.get("lin_T1")?,
-        a: th.get("lin_A")?,
-        b: th.get("lin_B")?,
-        c: th.get("lin_C")?,
-    };
+    let l = Linear::read(&mut th)?;
     th.finish()?;
     Ok(l)
 }
