@@ -38,6 +38,50 @@ impl Event {
             message: message.into(),
         }
     }
+
+    /// The event starts (`true`) or ends (`false`) the regimes `changes`:
+    /// its message begins with a machine-readable tag, `[end-stop+]`,
+    /// `[stick+ slip-]`…, which a host matches (the debugger's `break on`)
+    /// instead of the English text after it.
+    pub fn regimes(mut self, changes: &[(Regime, bool)]) -> Self {
+        let tags: Vec<String> = changes
+            .iter()
+            .map(|(r, on)| format!("{}{}", r.tag(), if *on { '+' } else { '-' }))
+            .collect();
+        self.message = format!("[{}] {}", tags.join(" "), self.message);
+        self
+    }
+}
+
+/// The physical regimes an event can start or end, by the tag the FMUs log
+/// (`Event::regimes`; docs/debugger.md, `break on`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Regime {
+    /// A spool or the table on its end stop.
+    EndStop,
+    /// The flapper on a nozzle.
+    Touchdown,
+    /// A pressure clamped at absolute vacuum.
+    Cavitation,
+    /// The spool held by its breakaway friction.
+    Stick,
+    /// The spool sliding.
+    Slip,
+    /// The NC current command at its limit.
+    Saturation,
+}
+
+impl Regime {
+    pub const fn tag(self) -> &'static str {
+        match self {
+            Regime::EndStop => "end-stop",
+            Regime::Touchdown => "touchdown",
+            Regime::Cavitation => "cavitation",
+            Regime::Stick => "stick",
+            Regime::Slip => "slip",
+            Regime::Saturation => "saturation",
+        }
+    }
 }
 
 /// One continuous state as Model Exchange exposes it: `name` and

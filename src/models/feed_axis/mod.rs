@@ -17,7 +17,7 @@ pub mod variables;
 
 use crate::autodiff::{self, Real};
 use crate::model::StateVar;
-use crate::model::{Event, Model};
+use crate::model::{Event, Model, Regime};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
 use crate::units::G0;
 use crate::variables::Store;
@@ -441,38 +441,51 @@ impl FeedAxis {
         ];
         for (hit, free, flag, end) in stops {
             if !*flag && hit {
-                events.push(Event::warning(format!(
-                    "t = {t:.6} s: table at the {end} stop (x = {:.4} mm, v = {:.2} mm/s, F_stop = {:.0} N)",
-                    x * 1e3,
-                    v * 1e3,
-                    f_stop
-                )));
+                events.push(
+                    Event::warning(format!(
+                        "t = {t:.6} s: table at the {end} stop (x = {:.4} mm, v = {:.2} mm/s, F_stop = {:.0} N)",
+                        x * 1e3,
+                        v * 1e3,
+                        f_stop
+                    ))
+                    .regimes(&[(Regime::EndStop, true)]),
+                );
                 *flag = true;
             } else if *flag && free {
-                events.push(Event::warning(format!(
-                    "t = {t:.6} s: table left the {end} stop (x = {:.4} mm)",
-                    x * 1e3
-                )));
+                events.push(
+                    Event::warning(format!(
+                        "t = {t:.6} s: table left the {end} stop (x = {:.4} mm)",
+                        x * 1e3
+                    ))
+                    .regimes(&[(Regime::EndStop, false)]),
+                );
                 *flag = false;
             }
         }
         let (_, _, cav) = cylinder::clamped_pressures(s[2], s[3]);
         let released = s[2].min(s[3]) > P_VACUUM + CAVITATION_RELEASE;
         if !self.flags.cavitating && cav {
-            events.push(Event::warning(format!(
-                "t = {t:.6} s: chamber pressure clamped at absolute vacuum (cavitation; p_A = {:.3}, p_B = {:.3} kgf/cm2)",
-                s[2].max(P_VACUUM) / crate::units::KGF_PER_CM2,
-                s[3].max(P_VACUUM) / crate::units::KGF_PER_CM2
-            )));
+            events.push(
+                Event::warning(format!(
+                    "t = {t:.6} s: chamber pressure clamped at absolute vacuum (cavitation; p_A = {:.3}, p_B = {:.3} kgf/cm2)",
+                    s[2].max(P_VACUUM) / crate::units::KGF_PER_CM2,
+                    s[3].max(P_VACUUM) / crate::units::KGF_PER_CM2
+                ))
+                .regimes(&[(Regime::Cavitation, true)]),
+            );
             self.flags.cavitating = true;
         } else if self.flags.cavitating && released {
-            events.push(Event::warning(format!("t = {t:.6} s: cavitation ended")));
+            events.push(
+                Event::warning(format!("t = {t:.6} s: cavitation ended"))
+                    .regimes(&[(Regime::Cavitation, false)]),
+            );
             self.flags.cavitating = false;
         }
         let r = self.reference(store, t);
         let cmd = controller::current(&p, &Gains::from_store(store), r.x, r.v, x);
         if cmd.saturated != self.flags.saturated {
-            events.push(Event::info(
+            events.push(
+                Event::info(
                 "logEvents",
                 if cmd.saturated {
                     format!(
@@ -483,7 +496,9 @@ impl FeedAxis {
                 } else {
                     format!("t = {t:.6} s: current command back within +-{:.1} mA", p.i_max * 1e3)
                 },
-            ));
+            )
+                .regimes(&[(Regime::Saturation, cmd.saturated)]),
+            );
             self.flags.saturated = cmd.saturated;
         }
     }

@@ -14,7 +14,7 @@ pub mod variables;
 
 use crate::autodiff::{self, Real};
 use crate::model::StateVar;
-use crate::model::{Event, Model};
+use crate::model::{Event, Model, Regime};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
 use crate::variables::Store;
 use nalgebra::SVector;
@@ -581,41 +581,50 @@ impl HydrostaticGuide {
                 &mut self.flags.touchdown,
                 "film touchdown: the pad rests on the guide",
                 "film re-formed after touchdown",
+                Some(Regime::Touchdown),
             ),
             (
                 hf > p.h0 && p3 < 0.01 * p.p30,
                 &mut self.flags.lift_off,
                 "lift-off: the pocket pressure no longer carries the table",
                 "film carries the table again",
+                None,
             ),
             (
                 x[2].abs() >= p.y_stop,
                 &mut self.flags.spool_at_stop,
                 "spool at its end stop",
                 "spool left its end stop",
+                Some(Regime::EndStop),
             ),
             (
                 p.y0 + x[2] <= 0.0,
                 &mut self.flags.port_closed,
                 "spool closed the ports: no oil to the pocket",
                 "ports open again",
+                None,
             ),
             (
                 cav,
                 &mut self.flags.cavitating,
                 "pressure clamped at absolute vacuum (cavitation)",
                 "cavitation ended",
+                Some(Regime::Cavitation),
             ),
         ];
-        for (now, flag, on, off) in checks {
+        for (now, flag, on, off, regime) in checks {
             if now != *flag {
-                events.push(Event::warning(format!(
+                let e = Event::warning(format!(
                     "t = {t:.6} s: {} (H = {:.2} um, y = {:.1} um, P3 = {:.3} kgf/cm2)",
                     if now { on } else { off },
                     hf * 1e6,
                     x[2] * 1e6,
                     p3 / crate::units::KGF_PER_CM2
-                )));
+                ));
+                events.push(match regime {
+                    Some(r) => e.regimes(&[(r, now)]),
+                    None => e,
+                });
                 *flag = now;
             }
         }

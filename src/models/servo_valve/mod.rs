@@ -15,7 +15,7 @@ pub mod variables;
 use crate::autodiff::{self, Real};
 use crate::hydraulics::floored_rate;
 use crate::model::StateVar;
-use crate::model::{Event, Model};
+use crate::model::{Event, Model, Regime};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
 use crate::units::P_VACUUM;
 use crate::variables::Store;
@@ -588,50 +588,62 @@ impl ServoValve {
         let x = self.x;
         let at_stop = x[2].abs() >= p.y_stop;
         if at_stop != self.flags.spool_at_stop {
-            events.push(Event::warning(if at_stop {
-                format!(
-                    "t = {t:.6} s: spool at its end stop (y = {:.1} um)",
-                    x[2] * 1e6
-                )
-            } else {
-                format!("t = {t:.6} s: spool left its end stop")
-            }));
+            events.push(
+                Event::warning(if at_stop {
+                    format!(
+                        "t = {t:.6} s: spool at its end stop (y = {:.1} um)",
+                        x[2] * 1e6
+                    )
+                } else {
+                    format!("t = {t:.6} s: spool left its end stop")
+                })
+                .regimes(&[(Regime::EndStop, at_stop)]),
+            );
             self.flags.spool_at_stop = at_stop;
         }
         let at_nozzle = (p.lf * x[0]).abs() >= p.x0;
         if at_nozzle != self.flags.flapper_at_nozzle {
-            events.push(Event::warning(if at_nozzle {
-                format!("t = {t:.6} s: flapper touches a nozzle")
-            } else {
-                format!("t = {t:.6} s: flapper left the nozzle")
-            }));
+            events.push(
+                Event::warning(if at_nozzle {
+                    format!("t = {t:.6} s: flapper touches a nozzle")
+                } else {
+                    format!("t = {t:.6} s: flapper left the nozzle")
+                })
+                .regimes(&[(Regime::Touchdown, at_nozzle)]),
+            );
             self.flags.flapper_at_nozzle = at_nozzle;
         }
         // dead band: the spool sticks (breakaway friction holds it) or slides
         let stuck = self.friction == Friction::Stuck && p.lock_friction > 0.0;
         if stuck != self.flags.spool_stuck {
-            events.push(Event::info(
-                "logEvents",
-                if stuck {
-                    format!(
-                        "t = {t:.6} s: spool sticks (friction holds it at y = {:.2} um)",
-                        x[2] * 1e6
-                    )
-                } else {
-                    format!("t = {t:.6} s: spool breaks away and slides")
-                },
-            ));
+            events.push(
+                Event::info(
+                    "logEvents",
+                    if stuck {
+                        format!(
+                            "t = {t:.6} s: spool sticks (friction holds it at y = {:.2} um)",
+                            x[2] * 1e6
+                        )
+                    } else {
+                        format!("t = {t:.6} s: spool breaks away and slides")
+                    },
+                )
+                .regimes(&[(Regime::Stick, stuck), (Regime::Slip, !stuck)]),
+            );
             self.flags.spool_stuck = stuck;
         }
         let (_, _, cav) = back_pressures(p, u, &x);
         if cav != self.flags.cavitating {
-            events.push(Event::warning(if cav {
-                format!(
-                    "t = {t:.6} s: nozzle chamber pressure clamped at absolute vacuum (cavitation)"
-                )
-            } else {
-                format!("t = {t:.6} s: cavitation ended")
-            }));
+            events.push(
+                Event::warning(if cav {
+                    format!(
+                        "t = {t:.6} s: nozzle chamber pressure clamped at absolute vacuum (cavitation)"
+                    )
+                } else {
+                    format!("t = {t:.6} s: cavitation ended")
+                })
+                .regimes(&[(Regime::Cavitation, cav)]),
+            );
             self.flags.cavitating = cav;
         }
     }

@@ -38,24 +38,30 @@ pub struct Condition {
     pub unit: Option<String>,
 }
 
-/// The physical events `break on` knows: (name, what its FMU log message
-/// says when it starts, what it says when it ends). The FMUs log them under
-/// `logEvents`; between a start and an end the component is in that regime.
-pub const EVENTS: &[(&str, &[&str], &[&str])] = &[
-    (
-        "end-stop",
-        &["at its end stop", "stop (x ="],
-        &["left its end stop", "left the"],
-    ),
-    ("touchdown", &["touches a nozzle"], &["left the nozzle"]),
-    ("cavitation", &["(cavitation"], &["cavitation ended"]),
-    ("stick", &["sticks"], &["breaks away and slides"]),
-    ("slip", &["breaks away and slides"], &["sticks"]),
-    ("saturation", &["saturated"], &["back within"]),
+/// The physical events `break on` knows, by the regime tag the FMUs put at
+/// the head of their `logEvents` messages: `[end-stop+] t = … s: spool at
+/// its end stop`, `[stick+ slip-] …` (`Event::regimes` in the model crate).
+/// Between a start (`+`) and an end (`-`) the component is in that regime.
+/// The English text after the tag is for people: rewording it cannot break
+/// a breakpoint.
+pub const EVENTS: &[&str] = &[
+    "end-stop",
+    "touchdown",
+    "cavitation",
+    "stick",
+    "slip",
+    "saturation",
 ];
 
-/// The event a log message reports the start of, if any (the messages of
-/// an event's end — "left the … stop", "cavitation ended" — are none).
+/// A log message without its regime tag: the text for people.
+pub fn untagged(message: &str) -> &str {
+    match message.strip_prefix('[').and_then(|r| r.split_once("] ")) {
+        Some((_, text)) => text,
+        None => message,
+    }
+}
+
+/// The event a log message reports the start of, if any.
 pub fn event_of(message: &str) -> Option<&'static str> {
     regime_changes(message)
         .into_iter()
@@ -63,19 +69,25 @@ pub fn event_of(message: &str) -> Option<&'static str> {
         .map(|(n, _)| n)
 }
 
-/// Every regime a message starts (true) or ends (false).
+/// Every regime a message starts (true) or ends (false), from its tag.
 pub fn regime_changes(message: &str) -> Vec<(&'static str, bool)> {
-    let says = |list: &[&str]| list.iter().any(|s| message.contains(s));
-    let mut out = Vec::new();
-    for (name, starts, ends) in EVENTS {
-        // an end wins: "table left the positive stop (x = …)" ends the end stop
-        if says(ends) {
-            out.push((*name, false));
-        } else if says(starts) {
-            out.push((*name, true));
-        }
-    }
-    out
+    let Some(tag) = message
+        .strip_prefix('[')
+        .and_then(|rest| rest.split_once(']'))
+        .map(|(tag, _)| tag)
+    else {
+        return Vec::new();
+    };
+    tag.split_whitespace()
+        .filter_map(|t| {
+            let (name, on) = match t.as_bytes().last() {
+                Some(b'+') => (&t[..t.len() - 1], true),
+                Some(b'-') => (&t[..t.len() - 1], false),
+                _ => return None,
+            };
+            EVENTS.iter().find(|e| **e == name).map(|e| (*e, on))
+        })
+        .collect()
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -210,7 +222,7 @@ pub fn parse(line: &str) -> Result<Option<Command>, String> {
             Some(&"when") => Command::BreakWhen(condition(&rest[1..], "break when")?),
             Some(&"at") if rest.len() == 2 => Command::BreakAt(number(rest[1], "break at")?),
             Some(&"on") if (2..=3).contains(&rest.len()) => {
-                let names: Vec<&str> = EVENTS.iter().map(|(n, _, _)| *n).collect();
+                let names: Vec<&str> = EVENTS.to_vec();
                 let e = names.iter().find(|n| **n == rest[1]).ok_or_else(|| {
                     format!(
                         "no event '{}'; the events are {}",
@@ -392,20 +404,27 @@ mod tests {
     }
 
     #[test]
-    fn events_are_named_from_the_fmus_messages() {
+    fn events_are_named_by_the_fmus_tags_not_their_text() {
         assert_eq!(
-            event_of("t = 0.1 s: spool breaks away and slides"),
+            event_of("[slip+ stick-] t = 0.1 s: spool breaks away and slides"),
             Some("slip")
         );
         assert_eq!(
-            event_of("t = 0.1 s: table at the positive stop (x = 1 mm)"),
+            regime_changes("[slip+ stick-] t = 0.1 s: spool breaks away and slides"),
+            vec![("slip", true), ("stick", false)]
+        );
+        assert_eq!(
+            event_of("[end-stop+] t = 0.1 s: table at the positive stop (x = 1 mm)"),
             Some("end-stop")
         );
         assert_eq!(
-            event_of("t = 0.1 s: table left the positive stop (x = 1 mm)"),
+            event_of("[end-stop-] t = 0.1 s: table left the positive stop (x = 1 mm)"),
             None
         );
-        assert_eq!(event_of("t = 0.1 s: cavitation ended"), None);
+        assert_eq!(event_of("[cavitation-] t = 0.1 s: cavitation ended"), None);
+        // the words alone name nothing; an unknown tag neither
+        assert_eq!(event_of("t = 0.1 s: spool at its end stop"), None);
+        assert_eq!(event_of("[wobble+] t = 0.1 s: spool at its end stop"), None);
         assert_eq!(
             parse("break on slip valve").unwrap(),
             Some(Command::BreakOn("slip", Some("valve".into())))

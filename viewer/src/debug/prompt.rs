@@ -30,7 +30,7 @@ impl Names {
         let pool: Vec<String> = match before.as_slice() {
             [] => HELP.iter().map(|(n, _, _)| n.to_string()).collect(),
             ["break"] => ["when", "at", "on"].iter().map(|s| s.to_string()).collect(),
-            ["break", "on"] => EVENTS.iter().map(|(n, _, _)| n.to_string()).collect(),
+            ["break", "on"] => EVENTS.iter().map(|n| n.to_string()).collect(),
             ["break", "on", _] | ["info"] => {
                 let mut v = self.components.clone();
                 if before == ["info"] {

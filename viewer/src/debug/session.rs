@@ -3,7 +3,7 @@
 //! commands that act on them. Every command writes what it has to say into
 //! a string and returns an error text when it fails; the session goes on.
 
-use super::command::{closest, event_of, regime_changes, Command, Condition, HELP};
+use super::command::{closest, event_of, regime_changes, untagged, Command, Condition, HELP};
 use super::recording::DebugRecording;
 use super::state_file;
 use crate::host::{Fmu, Value};
@@ -291,7 +291,10 @@ impl<'f> Session<'f> {
                             continue;
                         }
                         if let Some(m) = list.iter().find(|m| event_of(m) == Some(event)) {
-                            hits.push((i, format!("{event} in {}: {m}", self.m.names[c])));
+                            hits.push((
+                                i,
+                                format!("{event} in {}: {}", self.m.names[c], untagged(m)),
+                            ));
                             break;
                         }
                     }
