@@ -84,65 +84,63 @@ fn checked_call(
     args: impl FnOnce() -> String,
     f: impl FnOnce(&mut Instance) -> Result<fmi2Status, CallError>,
 ) -> fmi2Status {
-    {
-        if let Some(kind) = state_table::interface(fname) {
-            if kind != inst.slave.kind() {
-                let why = format!(
-                    "{fname} is a {kind:?} function; this instance was instantiated for {:?}",
-                    inst.slave.kind()
-                );
-                return inst.error(&CallError::new(why));
-            }
-        }
-        let phase = inst.slave.phase();
-        if !state_table::allowed(fname, phase) {
-            let why = if phase == Phase::Fatal {
-                format!("{fname}: the instance is in the Fatal state (an earlier call returned fmi2Fatal); only fmi2FreeInstance is allowed")
-            } else {
-                format!(
-                    "{fname} is not allowed in state {} (FMI 2.0 co-simulation state table: allowed in {}); nothing was changed",
-                    state_table::phase_name(phase),
-                    state_table::allowed_names(fname)
-                )
-            };
-            inst.record_text("ERROR", why.clone());
+    if let Some(kind) = state_table::interface(fname) {
+        if kind != inst.slave.kind() {
+            let why = format!(
+                "{fname} is a {kind:?} function; this instance was instantiated for {:?}",
+                inst.slave.kind()
+            );
             return inst.error(&CallError::new(why));
         }
-        let log_calls = inst.category_enabled("logCalls");
-        // the host's calls go to the recording too (getters are noise; setters describe themselves)
-        // (an FMI 3.0 function by its FMI 2.0 row: the same run records alike in both)
-        let row = state_table::row(fname);
-        let record = inst.recorder.is_some()
-            && !(row.starts_with("fmi2Get") && row != "fmi2GetFMUstate")
-            && row != "fmi2SetReal"
-            && row != "fmi2DoStep";
-        let text = (log_calls || record).then(|| format!("{fname}({})", args()));
-        if let (true, Some(t)) = (log_calls, &text) {
-            inst.log(FMI2_OK, "logCalls", t);
-        }
-        let status = match f(inst) {
-            Ok(s) => s,
-            Err(mut e) => {
-                // an FMI 3.0 call answered by a shared body names itself
-                if fname.starts_with("fmi3") {
-                    let two = state_table::row(fname);
-                    if let Some(rest) = e.message.strip_prefix(two) {
-                        e.message = format!("{fname}{rest}");
-                    }
-                }
-                inst.record_text("ERROR", format!("{fname}: {}", e.message));
-                if e.fatal {
-                    inst.slave.mark_fatal();
-                }
-                inst.error(&e)
-            }
-        };
-        if let (true, Some(t)) = (record, text) {
-            let level = if status == FMI2_OK { "TRACE" } else { "WARN" };
-            inst.record_text(level, format!("{t} -> {}", status_name(status)));
-        }
-        status
     }
+    let phase = inst.slave.phase();
+    if !state_table::allowed(fname, phase) {
+        let why = if phase == Phase::Fatal {
+            format!("{fname}: the instance is in the Fatal state (an earlier call returned fmi2Fatal); only fmi2FreeInstance is allowed")
+        } else {
+            format!(
+                "{fname} is not allowed in state {} (FMI 2.0 co-simulation state table: allowed in {}); nothing was changed",
+                state_table::phase_name(phase),
+                state_table::allowed_names(fname)
+            )
+        };
+        inst.record_text("ERROR", why.clone());
+        return inst.error(&CallError::new(why));
+    }
+    let log_calls = inst.category_enabled("logCalls");
+    // the host's calls go to the recording too (getters are noise; setters describe themselves)
+    // (an FMI 3.0 function by its FMI 2.0 row: the same run records alike in both)
+    let row = state_table::row(fname);
+    let record = inst.recorder.is_some()
+        && !(row.starts_with("fmi2Get") && row != "fmi2GetFMUstate")
+        && row != "fmi2SetReal"
+        && row != "fmi2DoStep";
+    let text = (log_calls || record).then(|| format!("{fname}({})", args()));
+    if let (true, Some(t)) = (log_calls, &text) {
+        inst.log(FMI2_OK, "logCalls", t);
+    }
+    let status = match f(inst) {
+        Ok(s) => s,
+        Err(mut e) => {
+            // an FMI 3.0 call answered by a shared body names itself
+            if fname.starts_with("fmi3") {
+                let two = state_table::row(fname);
+                if let Some(rest) = e.message.strip_prefix(two) {
+                    e.message = format!("{fname}{rest}");
+                }
+            }
+            inst.record_text("ERROR", format!("{fname}: {}", e.message));
+            if e.fatal {
+                inst.slave.mark_fatal();
+            }
+            inst.error(&e)
+        }
+    };
+    if let (true, Some(t)) = (record, text) {
+        let level = if status == FMI2_OK { "TRACE" } else { "WARN" };
+        inst.record_text(level, format!("{t} -> {}", status_name(status)));
+    }
+    status
 }
 
 pub fn status_name(s: fmi2Status) -> &'static str {

@@ -137,20 +137,16 @@ const FMI3_ROWS: &[(&str, Mask, Option<Kind>)] = &[
     ),
     ("fmi3UpdateDiscreteStates", EVENT, None),
     ("fmi3EnterStepMode", EVENT, Some(Kind::CoSimulation)),
-    // FMI 3.0 §2.3.2: in Instantiated the getters read start values
-    ("fmi3GetFloat32", GET | INSTANTIATED, None),
-    ("fmi3GetFloat64", GET | INSTANTIATED, None),
-    ("fmi3GetInt8", GET | INSTANTIATED, None),
-    ("fmi3GetUInt8", GET | INSTANTIATED, None),
-    ("fmi3GetInt16", GET | INSTANTIATED, None),
-    ("fmi3GetUInt16", GET | INSTANTIATED, None),
-    ("fmi3GetInt32", GET | INSTANTIATED, None),
-    ("fmi3GetUInt32", GET | INSTANTIATED, None),
-    ("fmi3GetInt64", GET | INSTANTIATED, None),
-    ("fmi3GetUInt64", GET | INSTANTIATED, None),
-    ("fmi3GetBoolean", GET | INSTANTIATED, None),
-    ("fmi3GetString", GET | INSTANTIATED, None),
-    ("fmi3GetBinary", GET | INSTANTIATED, None),
+];
+
+/// The FMI 2.0 rows of the value getters: their FMI 3.0 counterparts
+/// (`fmi3Get{VariableType}`) also read start values in Instantiated
+/// (FMI 3.0 §2.3.2).
+const VALUE_GETTERS: [&str; 4] = [
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
 ];
 
 fn fmi3_row(fname: &str) -> Option<&'static (&'static str, Mask, Option<Kind>)> {
@@ -217,7 +213,12 @@ pub fn mask(fname: &str) -> Mask {
         return *m;
     }
     let r = row(fname);
-    TABLE.iter().find(|(n, _)| *n == r).map_or(0, |(_, m)| *m)
+    let m = TABLE.iter().find(|(n, _)| *n == r).map_or(0, |(_, m)| *m);
+    if fname.starts_with("fmi3") && VALUE_GETTERS.contains(&r) {
+        m | INSTANTIATED
+    } else {
+        m
+    }
 }
 
 pub fn allowed(fname: &str, phase: Phase) -> bool {

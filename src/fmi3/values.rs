@@ -10,8 +10,8 @@ use crate::fmi2::call::{call, ok, slice, slice_mut};
 use crate::fmi2::get_set::{get_strings, set_strings};
 use crate::fmi2::instance::Instance;
 use crate::fmi2::types::FMI2_OK;
+use crate::model_description3::Layout;
 use crate::simulation::CallError;
-use crate::variables::FIRST_VR;
 use libc::size_t;
 
 fn scalars(fname: &str, nvr: size_t, n: size_t) -> Result<(), CallError> {
@@ -27,9 +27,14 @@ fn scalars(fname: &str, nvr: size_t, n: size_t) -> Result<(), CallError> {
 /// The Float64 values of `vrs`: table variables, states and derivatives
 /// through the slave, then the event indicators and time.
 fn get_float64(inst: &mut Instance, vrs: &[u32]) -> Result<Vec<f64>, CallError> {
-    let n = FIRST_VR + (inst.slave.variables().len() + 2 * inst.slave.n_states()) as u32;
-    let nz = inst.slave.n_event_indicators() as u32;
-    let time_vr = n + nz;
+    let layout = Layout {
+        n_vars: inst.slave.variables().len() as u32,
+        n_states: inst.slave.n_states() as u32,
+        n_indicators: inst.slave.n_event_indicators() as u32,
+    };
+    // table variables, states and derivatives below the first indicator
+    let n = layout.indicator(0);
+    let time_vr = layout.time();
     let (plain, extra): (Vec<u32>, Vec<u32>) = vrs.iter().partition(|v| **v < n);
     let plain_values = inst.slave.get_real(&plain)?;
     if let Some(bad) = extra.iter().find(|v| **v > time_vr) {

@@ -10,7 +10,7 @@ use crate::model_description3::Layout;
 use crate::models::feed_axis::{FeedAxis, FA};
 use crate::models::hydrostatic_guide::{HydrostaticGuide, G};
 use crate::models::servo_valve::{ServoValve, V};
-use crate::variables::{var_of, Causality, VarType, FIRST_VR};
+use crate::variables::{Causality, VarType, FIRST_VR};
 
 /// A value's typical magnitude by its unit: the scale of a perturbation.
 fn unit_scale(unit: &str) -> f64 {
@@ -149,29 +149,15 @@ fn check_against_central_differences<M: Model>(sim: &Simulation<M>, label: &str)
 }
 
 /// The value references an unknown depends on, as the modelDescription
-/// declares them (Derivatives from the state table; Outputs: their direct
-/// feedthrough plus every state).
+/// declares them: the very lists both XMLs are written from
+/// (`model_structure`: Derivatives and Outputs).
 fn declared_dependencies<M: Model>(vr: u32) -> Vec<u32> {
-    let k = M::STATES.len();
-    let l = Layout::of::<M>();
-    let vr_of = |name: &str| {
-        M::STATES
-            .iter()
-            .position(|s| s.name == name)
-            .map(|j| l.state(j))
-            .or_else(|| M::VARIABLES.iter().find(|v| v.name == name).map(|v| v.vr))
-            .expect("a declared dependency names a state or a variable")
-    };
-    match Simulation::<M>::me_variable(vr) {
-        Some((j, true)) => M::STATES[j].depends_on.iter().map(|d| vr_of(d)).collect(),
-        _ => var_of(M::VARIABLES, vr)
-            .expect("an output")
-            .depends_on
-            .iter()
-            .map(|d| vr_of(d))
-            .chain((0..k).map(|j| l.state(j)))
-            .collect(),
-    }
+    crate::model_structure::derivatives::<M>()
+        .into_iter()
+        .chain(crate::model_structure::outputs::<M>())
+        .find(|u| u.vr == vr)
+        .map(|u| u.deps)
+        .expect("a declared unknown")
 }
 
 fn running<M: Model>(reals: &[(u32, f64)], bools: &[(u32, bool)]) -> Simulation<M> {

@@ -222,6 +222,13 @@ def documented_euler_step(model, version):
     return float(m.group(1))
 
 
+# Euler at half the stable step against CVode, max over the outputs, of
+# their ranges (measured: valve 2.9e-2, guide 3.7e-4, axis 1.3e-1 — its
+# lightly damped 32 Hz mode, which Euler near its limit under-damps —,
+# massless guide 3.5e-3): bounds at 1.4-1.7x
+EULER_ACCURACY = {"ServoValve": 5e-2, "HydrostaticGuide": 1e-3, "FeedAxis": 0.2,
+                  "HydrostaticGuide massless_spool": 5e-3}
+
 # the guide's massless_spool option: its stable step (docs/model_exchange.md,
 # MASSLESS_EULER_STEP_MAX in tests/me_stiffness.rs)
 MASSLESS_EULER_STEP = 2.0e-4
@@ -233,6 +240,7 @@ def test_model_exchange_under_explicit_euler_at_half_the_documented_step(model, 
     """A fixed-step explicit host (fmpy's Euler, which steps by output_interval)
     at half and a quarter of the documented stable step, with the input step:
     it follows CVode, and the error halves with the step (first order)."""
+    case = model
     model, _, option = model.partition(" ")
     if option:
         start, h = {option: True}, MASSLESS_EULER_STEP / 2
@@ -246,6 +254,6 @@ def test_model_exchange_under_explicit_euler_at_half_the_documented_step(model, 
         e = [np.max(np.abs(on(t, y[:, j], grid) - on(t_ref, y_ref[:, j], grid))) / np.ptp(y_ref[:, j])
              for j in range(y.shape[1])]
         errors.append(max(e))
-    assert errors[0] < 2e-1, f"{model}: Euler at {h:.2e} s is {errors[0]:.1e} of the range off CVode"
+    assert errors[0] < EULER_ACCURACY[case], f"{case}: Euler at {h:.2e} s is {errors[0]:.1e} of the range off CVode"
     ratio = errors[0] / errors[1]
     assert 1.6 < ratio < 2.5, f"{model}: error {errors[0]:.2e} -> {errors[1]:.2e} when the step halves (ratio {ratio:.2f})"

@@ -213,10 +213,12 @@ pub fn film<T: Real>(p: &GuideParams, u: &Inputs<T>, h: T, t: f64) -> T {
 #[inline]
 pub fn pressures<T: Real>(p: &GuideParams, u: &Inputs<T>, x: &[T; N], t: f64) -> (T, T, T, bool) {
     let (w, w_dot) = surface(p, u, t);
-    pressures_at(p, u, x, x[0] + p.h0 - w, w_dot)
+    pressures_at(p, u, x, x[0] + p.h0 - w, w_dot, spool_velocity(p, u, x))
 }
 
-/// [`pressures`] for a known film thickness `hf` and guide-surface rate `w_dot`.
+/// [`pressures`] for a known film thickness `hf`, guide-surface rate
+/// `w_dot` and spool velocity `v` ([`spool_velocity`], solved once by the
+/// caller: with `massless_spool` a root).
 #[inline]
 fn pressures_at<T: Real>(
     p: &GuideParams,
@@ -224,6 +226,7 @@ fn pressures_at<T: Real>(
     x: &[T; N],
     hf: T,
     w_dot: T,
+    v: T,
 ) -> (T, T, T, bool) {
     if p.compressible {
         let c = x[4].re() <= P_VACUUM || x[5].re() <= P_VACUUM || x[6].re() <= P_VACUUM;
@@ -235,7 +238,7 @@ fn pressures_at<T: Real>(
         );
     }
     let gap = nozzle_gap(p, u, x[0]);
-    let (p2, p2b, c1) = detector::face_pressures(p, u.ps, gap, spool_velocity(p, u, x));
+    let (p2, p2b, c1) = detector::face_pressures(p, u.ps, gap, v);
     // squeeze: the film changes at Ḣ = ḣ − ẇ (eqs. (23), (25))
     let (p3, c2) = pad::pocket_pressure(p, u.ps, x[2], hf, x[1] - w_dot);
     (p2, p2b, p3, c1 || c2)
@@ -263,13 +266,14 @@ pub struct GuideOde<'a> {
 pub fn rhs<T: Real>(p: &GuideParams, u: &Inputs<T>, t: f64, x: &[T; N]) -> [T; N] {
     let (w, w_dot) = surface(p, u, t);
     let hf = x[0] + p.h0 - w;
-    let (p2, p2b, p3, _) = pressures_at(p, u, x, hf, w_dot);
+    let v = spool_velocity(p, u, x);
+    let (p2, p2b, p3, _) = pressures_at(p, u, x, hf, w_dot, v);
     let mut dx = [T::cst(0.0); N];
     dx[0] = x[1];
     dx[1] = pad::table_acceleration(p, hf, p3, x[1], u.f_ext);
     if p.massless_spool {
         // the velocity state stays 0: not integrated
-        dx[2] = spool_velocity(p, u, x);
+        dx[2] = v;
     } else {
         dx[2] = x[3];
         dx[3] = detector::spool_acceleration(p, p2, p2b, x[2], x[3]);
