@@ -162,6 +162,9 @@ fn bench(c: &mut Criterion) {
     g.bench_function("compressible", |b| {
         b.iter(|| black_box(step_response(true, 0.0, false, 1e-6)))
     });
+    g.bench_function("dither_averaged", |b| {
+        b.iter(|| black_box(step_response(false, 3e-3, true, 1e-6)))
+    });
     g.finish();
 }
 

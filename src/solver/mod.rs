@@ -51,7 +51,7 @@ mod rodas4;
 #[cfg(test)]
 mod tests;
 
-pub use rodas4::Rodas4;
+pub use rodas4::{Dense, Rodas4};
 
 use nalgebra::SVector;
 

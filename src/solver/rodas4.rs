@@ -3,7 +3,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::{OdeSystem, SolverError, SolverOptions, SolverStats};
+use super::{serde_f64_array, OdeSystem, SolverError, SolverOptions, SolverStats};
 
 // ---------------------------------------------------------------------------
 // Method coefficients of RODAS4: E. Hairer & G. Wanner, "Solving Ordinary
@@ -51,6 +51,24 @@ const C62: f64 = -7.981_132_988_064_893;
 const C63: f64 = -31.521_594_328_743_71;
 const C64: f64 = 16.319_305_431_231_36;
 const C65: f64 = -6.058_818_238_834_054;
+
+// Dense output (rodas.f ROCOE, METH = 1: D21…D25, D31…D35): with the stage
+// increments U_1…U_5 of a step, c2 = Σ H2j U_j and c3 = Σ H3j U_j, and
+// x(t + s·h) = (1 − s)·x_old + s·(x_new + (1 − s)·(c2 + s·c3)), of order 3.
+const H2: [f64; 5] = [
+    10.126_235_083_445_86,
+    -7.487_995_877_610_167,
+    -34.800_918_615_557_47,
+    -7.992_771_707_568_823,
+    1.025_137_723_295_662,
+];
+const H3: [f64; 5] = [
+    -0.676_280_339_280_125_3,
+    6.087_714_651_680_015,
+    16.430_843_208_924_78,
+    24.767_225_114_183_86,
+    -6.594_389_125_716_872,
+];
 
 // ---------------------------------------------------------------------------
 // Step-size control.
@@ -264,11 +282,98 @@ enum Trial<const N: usize> {
     Done {
         x_new: SVector<f64, N>,
         err: SVector<f64, N>,
+        /// The stage increments U_1…U_5 (for the dense output).
+        stages: [SVector<f64, N>; 5],
     },
     /// The iteration matrix was singular.
     Singular,
     /// The RHS or the result was not finite.
     NonFinite,
+}
+
+/// The last accepted step of [`Rodas4::advance_beyond`], which ends past the
+/// time asked for, with RODAS4's dense output over it: the state anywhere in
+/// `[t_start, t_end]` to the method's order 3, from the step's own stages.
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
+pub struct Dense<const N: usize> {
+    /// Start of the step.
+    pub t_start: f64,
+    /// End of the step (past the time asked for, or at it).
+    pub t_end: f64,
+    /// State at the start.
+    #[serde(with = "serde_f64_array")]
+    pub x_start: [f64; N],
+    /// State at the end: where the integration goes on from.
+    #[serde(with = "serde_f64_array")]
+    pub x_end: [f64; N],
+    #[serde(with = "serde_f64_array")]
+    c2: [f64; N],
+    #[serde(with = "serde_f64_array")]
+    c3: [f64; N],
+}
+
+impl<const N: usize> Dense<N> {
+    fn new(
+        t_start: f64,
+        t_end: f64,
+        x_start: &SVector<f64, N>,
+        x_end: &SVector<f64, N>,
+        u: &[SVector<f64, N>; 5],
+    ) -> Self {
+        let comb = |w: &[f64; 5]| -> [f64; N] {
+            let v = u[0] * w[0] + u[1] * w[1] + u[2] * w[2] + u[3] * w[3] + u[4] * w[4];
+            v.into()
+        };
+        Dense {
+            t_start,
+            t_end,
+            x_start: (*x_start).into(),
+            x_end: (*x_end).into(),
+            c2: comb(&H2),
+            c3: comb(&H3),
+        }
+    }
+
+    /// True when `t` lies in the step.
+    pub fn covers(&self, t: f64) -> bool {
+        t >= self.t_start && t <= self.t_end
+    }
+
+    /// The state at `t` (in the step; its ends exactly at its ends).
+    pub fn at(&self, t: f64) -> [f64; N] {
+        if t == self.t_end {
+            return self.x_end;
+        }
+        if t == self.t_start {
+            return self.x_start;
+        }
+        let s = (t - self.t_start) / (self.t_end - self.t_start);
+        std::array::from_fn(|i| {
+            (1.0 - s) * self.x_start[i]
+                + s * (self.x_end[i] + (1.0 - s) * (self.c2[i] + s * self.c3[i]))
+        })
+    }
+}
+
+/// Where an integration is to end.
+#[derive(Clone, Copy, PartialEq)]
+enum Goal {
+    /// Exactly at `t1`.
+    Land,
+    /// At `t1`, or just past the first switch of the system's law.
+    Switch,
+    /// At the end of the step that reaches or crosses `t1`, unshortened.
+    Beyond,
+}
+
+/// Where an integration ended.
+enum Reached<const N: usize> {
+    /// At `t1`.
+    End,
+    /// Just past a switch, at this time.
+    Switch(f64),
+    /// Past `t1`: the last step.
+    Beyond(Dense<N>),
 }
 
 impl Rodas4 {
@@ -534,7 +639,11 @@ impl Rodas4 {
         if !all_finite(&x_new) || !all_finite(&u6) {
             return Trial::NonFinite;
         }
-        Trial::Done { x_new, err: u6 }
+        Trial::Done {
+            x_new,
+            err: u6,
+            stages: [u1, u2, u3, u4, u5],
+        }
     }
 
     /// One trial step of exactly `h` from `(t, x)`, without error control
@@ -553,7 +662,26 @@ impl Rodas4 {
         let f0 = self.eval(sys, t, x);
         let lin = self.linearise(sys, &tol, t, x, f0)?;
         match self.trial(sys, &lin, t, h, x) {
-            Trial::Done { x_new, err } => Some((x_new, err)),
+            Trial::Done { x_new, err, .. } => Some((x_new, err)),
+            _ => None,
+        }
+    }
+
+    /// One trial step of exactly `h` with its dense output; for order tests.
+    #[cfg(test)]
+    pub(crate) fn fixed_dense<const N: usize, S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        opts: &SolverOptions<N>,
+        t: f64,
+        h: f64,
+        x: &SVector<f64, N>,
+    ) -> Option<Dense<N>> {
+        let tol = Tol::new(opts);
+        let f0 = self.eval(sys, t, x);
+        let lin = self.linearise(sys, &tol, t, x, f0)?;
+        match self.trial(sys, &lin, t, h, x) {
+            Trial::Done { x_new, stages, .. } => Some(Dense::new(t, t + h, x, &x_new, &stages)),
             _ => None,
         }
     }
@@ -590,8 +718,43 @@ impl Rodas4 {
         t1: f64,
         x: &mut SVector<f64, N>,
     ) -> Result<(), SolverError> {
-        self.integrate_to_switch(sys, opts, t0, t1, x, false)
-            .map(|_| ())
+        self.run(sys, opts, t0, t1, x, Goal::Land).map(|_| ())
+    }
+
+    /// [`advance`](Self::advance) whose last step is not shortened to land
+    /// on `t1`: it ends where the step size control puts it, at or past
+    /// `t1`, and is returned with its dense output; `x` is left at `t1`,
+    /// interpolated (untouched on failure). For a caller whose system stays
+    /// the same past `t1` (inputs held), so that the next interval can be
+    /// read off the same step and the integration go on from its end.
+    pub fn advance_beyond<const N: usize, S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        opts: &SolverOptions<N>,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64; N],
+    ) -> Result<Dense<N>, SolverError> {
+        let mut v = SVector::<f64, N>::from_column_slice(x);
+        let x_start = v;
+        match self.run(sys, opts, t0, t1, &mut v, Goal::Beyond)? {
+            Reached::Beyond(dense) => {
+                *x = dense.at(t1);
+                Ok(dense)
+            }
+            // an empty interval, or the rest below the resolution of t
+            _ => {
+                x.copy_from_slice(v.as_slice());
+                Ok(Dense {
+                    t_start: t0,
+                    t_end: t1,
+                    x_start: x_start.into(),
+                    x_end: *x,
+                    c2: [0.0; N],
+                    c3: [0.0; N],
+                })
+            }
+        }
     }
 
     /// [`advance`](Self::advance) that stops where the system's
@@ -610,9 +773,12 @@ impl Rodas4 {
         x: &mut [f64; N],
     ) -> Result<Option<f64>, SolverError> {
         let mut v = SVector::<f64, N>::from_column_slice(x);
-        let r = self.integrate_to_switch(sys, opts, t0, t1, &mut v, true)?;
+        let r = self.run(sys, opts, t0, t1, &mut v, Goal::Switch)?;
         x.copy_from_slice(v.as_slice());
-        Ok(r)
+        Ok(match r {
+            Reached::Switch(ts) => Some(ts),
+            _ => None,
+        })
     }
 
     /// The switching instant inside the accepted step `(t, x) → (t + h, x_end)`
@@ -668,20 +834,20 @@ impl Rodas4 {
         (hi, x_hi)
     }
 
-    fn integrate_to_switch<const N: usize, S: OdeSystem<N>>(
+    fn run<const N: usize, S: OdeSystem<N>>(
         &mut self,
         sys: &S,
         opts: &SolverOptions<N>,
         t0: f64,
         t1: f64,
         x: &mut SVector<f64, N>,
-        stop_at_switch: bool,
-    ) -> Result<Option<f64>, SolverError> {
+        goal: Goal,
+    ) -> Result<Reached<N>, SolverError> {
         if !(t0.is_finite() && t1.is_finite() && all_finite(x)) {
             return Err(SolverError::NonFinite { t: t0 });
         }
         if t1 <= t0 {
-            return Ok(None);
+            return Ok(Reached::End);
         }
         let tol = Tol::new(opts);
         let mut t = t0;
@@ -717,12 +883,16 @@ impl Rodas4 {
 
             let remaining = t1 - t;
             let last = h * STRETCH >= remaining;
-            let h_step = if last { remaining } else { h };
+            let h_step = match (last, goal) {
+                (false, _) => h,
+                (true, Goal::Beyond) => h.max(remaining),
+                (true, _) => remaining,
+            };
             if t + h_step == t {
                 if last {
                     // The rest of the interval is below the resolution of t.
                     self.h_next = h;
-                    return Ok(None);
+                    return Ok(Reached::End);
                 }
                 self.h_next = 0.0;
                 return Err(SolverError::StepTooSmall { t, h: h_step });
@@ -737,10 +907,10 @@ impl Rodas4 {
                     self.stats.rejected += 1;
                     FAC_NONFINITE
                 }
-                Trial::Done { x_new, err } => {
+                Trial::Done { x_new, err, stages } => {
                     let en = tol.error_norm(&err, x, &x_new);
                     if en <= 1.0 {
-                        if stop_at_switch {
+                        if goal == Goal::Switch {
                             let g0 = sys.switching(t, x);
                             let g1 = sys.switching(t + h_step, &x_new);
                             if let (Some(g0), Some(g1)) = (g0, g1) {
@@ -757,7 +927,7 @@ impl Rodas4 {
                                     } else {
                                         t + theta
                                     };
-                                    return Ok(Some(ts));
+                                    return Ok(Reached::Switch(ts));
                                 }
                             }
                         }
@@ -775,15 +945,22 @@ impl Rodas4 {
                             // Shortened to land on t1: keep the natural proposal.
                             h_new = h_new.max(h);
                         }
-                        *x = x_new;
-                        t = if last { t1 } else { t + h_step };
                         self.stats.accepted += 1;
                         self.stats.last_h = h_step;
                         h = h_new.max(tol.h_min);
                         after_reject = false;
+                        if last && goal == Goal::Beyond {
+                            let t_end = if h_step == remaining { t1 } else { t + h_step };
+                            let dense = Dense::new(t, t_end, x, &x_new, &stages);
+                            *x = x_new;
+                            self.h_next = h;
+                            return Ok(Reached::Beyond(dense));
+                        }
+                        *x = x_new;
+                        t = if last { t1 } else { t + h_step };
                         if last {
                             self.h_next = h;
-                            return Ok(None);
+                            return Ok(Reached::End);
                         }
                         let f0 = self.eval(sys, t, x);
                         if !all_finite(&f0) {

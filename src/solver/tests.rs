@@ -301,6 +301,73 @@ fn damped_oscillator_single_and_chunked() {
     );
 }
 
+/// The dense output is of order 3: its error at mid-step falls as h⁴ (local),
+/// so a wrong coefficient (which leaves it of order 1 or 2) is caught.
+#[test]
+fn dense_output_order_three() {
+    let opts = SolverOptions::<4>::uniform(1e-6, 1e-6);
+    let mut solver = Rodas4::new();
+    let t = 0.3;
+    let x0 = mixed_exact(t);
+    let err = |h: f64, s: f64| {
+        let mut solver = solver;
+        let d = solver
+            .fixed_dense(&Mixed, &opts, t, h, &x0)
+            .expect("finite step");
+        max_abs(&(SVector::from(d.at(t + s * h)) - mixed_exact(t + s * h)))
+    };
+    for s in [0.3, 0.5, 0.8] {
+        let (e1, e2) = (err(0.08, s), err(0.04, s));
+        let order = (e1 / e2).log2();
+        assert!(
+            (3.5..=4.7).contains(&order),
+            "local dense-output error slope {order} at s = {s} ({e1:e}, {e2:e})"
+        );
+    }
+    // at its ends it is the step's own states
+    let d = solver.fixed_dense(&Mixed, &opts, t, 0.05, &x0).unwrap();
+    assert_eq!(d.at(t), d.x_start);
+    assert_eq!(d.at(t + 0.05), d.x_end);
+}
+
+/// Stepping past the communication points: the states read off the dense
+/// output at every 1 ms point are within the tolerance, and once the
+/// oscillation has died away the steps outgrow the grid (landing on each
+/// point would take 200 steps for 200 points).
+#[test]
+fn advance_beyond_reads_the_grid_off_longer_steps() {
+    let osc = Oscillator::servo();
+    let mut opts = oscillator_opts(&osc);
+    opts.h_max = 0.05;
+    let mut solver = Rodas4::new();
+    let mut x = [1.0, 0.0];
+    let mut dense = None::<super::rodas4::Dense<2>>;
+    let (mut worst, mut steps_at_half) = (0.0f64, 0);
+    for k in 1..=400 {
+        if k == 201 {
+            steps_at_half = solver.stats.accepted;
+        }
+        let t1 = k as f64 * 1e-3;
+        x = match dense {
+            Some(d) if d.covers(t1) => d.at(t1),
+            _ => {
+                let (ts, mut xs) = dense.map_or((0.0, x), |d| (d.t_end, d.x_end));
+                let d = solver
+                    .advance_beyond(&osc, &opts, ts, t1, &mut xs)
+                    .expect("integration succeeds");
+                assert!(d.covers(t1) && d.t_start >= ts);
+                dense = Some(d);
+                xs
+            }
+        };
+        worst = worst.max((x[0] - osc.exact(t1)).abs());
+    }
+    assert!(worst < 1e-6, "worst error on the grid {worst:e}");
+    // decayed below its tolerance by 0.2 s: the steps grow to h_max
+    let late = solver.stats.accepted - steps_at_half;
+    assert!(late <= 10, "{late} steps for the 200 points after 0.2 s");
+}
+
 /// Landing exactly on `t1` and remembering the un-shortened step.
 #[test]
 fn lands_on_t1_and_remembers_step() {

@@ -20,6 +20,21 @@ pub struct PortFlows<T = f64> {
 pub fn port_flows<T: Real>(p: &ValveParams, y: T, ps: T, pt: T, pa: T, pb: T) -> PortFlows<T> {
     let area_pos = smooth_opening(y - p.lap, p.clearance) * (p.cd * p.w);
     let area_neg = smooth_opening(-y - p.lap, p.clearance) * (p.cd * p.w);
+    flows_through(p, area_pos, area_neg, ps, pt, pa, pb)
+}
+
+/// The flows through the metering areas (times C_d) of the edges opening
+/// for y > lap (`area_pos`: P→A, B→T) and y < −lap (`area_neg`: P→B, A→T).
+#[inline]
+fn flows_through<T: Real>(
+    p: &ValveParams,
+    area_pos: T,
+    area_neg: T,
+    ps: T,
+    pt: T,
+    pa: T,
+    pb: T,
+) -> PortFlows<T> {
     let q_sa = orifice_flow(area_pos, ps - pa, p.rho, DP_REG);
     let q_at = orifice_flow(area_neg, pa - pt, p.rho, DP_REG);
     let q_sb = orifice_flow(area_neg, ps - pb, p.rho, DP_REG);
@@ -46,7 +61,11 @@ fn dither_phases() -> &'static [f64; DITHER_POINTS] {
 }
 
 /// The flows averaged over one period of a spool dither of amplitude `a`
-/// about `y` (the dither-averaged valve): ⟨Q(y + a·sin θ)⟩.
+/// about `y` (the dither-averaged valve): ⟨Q(y + a·sin θ)⟩. The pressure
+/// drops do not change over the period and each flow is linear in its
+/// metering area, so this is the flow through the period's mean areas
+/// (the same mean as averaging the flows, with 32 openings instead of 96
+/// square roots).
 pub fn dithered_port_flows<T: Real>(
     p: &ValveParams,
     y: T,
@@ -56,19 +75,53 @@ pub fn dithered_port_flows<T: Real>(
     pa: T,
     pb: T,
 ) -> PortFlows<T> {
-    let zero = T::cst(0.0);
-    let mut sum = PortFlows {
-        q_a: zero,
-        q_b: zero,
-        q_supply: zero,
-    };
-    let n = DITHER_POINTS as f64;
+    let (mut pos, mut neg) = (T::cst(0.0), T::cst(0.0));
     for s in dither_phases() {
-        let shift = a * s;
-        let q = port_flows(p, y + shift, ps, pt, pa, pb);
-        sum.q_a = sum.q_a + q.q_a / n;
-        sum.q_b = sum.q_b + q.q_b / n;
-        sum.q_supply = sum.q_supply + q.q_supply / n;
+        let ys = y + a * s;
+        pos = pos + smooth_opening(ys - p.lap, p.clearance);
+        neg = neg + smooth_opening(-ys - p.lap, p.clearance);
     }
-    sum
+    let k = p.cd * p.w / DITHER_POINTS as f64;
+    flows_through(p, pos * k, neg * k, ps, pt, pa, pb)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::servo_valve::VARIABLES;
+    use crate::variables::Store;
+
+    /// The flow through the mean areas is the mean of the flows, wherever
+    /// the spool and the load stand (past the lap, across it, at the stops).
+    #[test]
+    fn mean_area_flows_are_the_mean_flows() {
+        let critical = ValveParams::from_store(&Store::new(VARIABLES));
+        let lapped = ValveParams {
+            lap: 5e-6,
+            ..critical
+        };
+        let a = 3e-6;
+        for (p, y) in [critical, lapped]
+            .into_iter()
+            .flat_map(|p| [-40e-6, -6e-6, -1e-6, 0.0, 2e-6, 5e-6, 40e-6].map(|y| (p, y)))
+        {
+            for (pa, pb) in [(0.0, 0.0), (2e6, 1e6), (6e6, 0.0), (-1e5, 7e6)] {
+                let (ps, pt) = (7e6, 0.0);
+                let m = dithered_port_flows(&p, y, a, ps, pt, pa, pb);
+                let n = DITHER_POINTS as f64;
+                let (mut qa, mut qb, mut qs) = (0.0, 0.0, 0.0);
+                for s in dither_phases() {
+                    let q = port_flows(&p, y + a * s, ps, pt, pa, pb);
+                    (qa, qb, qs) = (qa + q.q_a / n, qb + q.q_b / n, qs + q.q_supply / n);
+                }
+                let scale = qs.abs().max(1e-9);
+                for (got, want) in [(m.q_a, qa), (m.q_b, qb), (m.q_supply, qs)] {
+                    assert!(
+                        (got - want).abs() <= 1e-12 * scale,
+                        "y = {y:e}, pA = {pa:e}, pB = {pb:e}: {got:e} vs {want:e}"
+                    );
+                }
+            }
+        }
+    }
 }

@@ -17,7 +17,7 @@ use crate::autodiff::{self, Real};
 use crate::hydraulics::floored_rate;
 use crate::model::StateVar;
 use crate::model::{Event, Model, ModelError, Regime};
-use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
+use crate::solver::{Dense, OdeSystem, Rodas4, SolverOptions, SolverStats};
 use crate::units::P_VACUUM;
 use crate::variables::Store;
 use dither::DitherAverage;
@@ -137,7 +137,7 @@ pub fn error_scale(p: &ValveParams) -> [f64; N] {
 }
 
 /// Inputs held constant over a communication step (dither is added inside).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Inputs<T = f64> {
     pub i_diff: T,
     pub ps: T,
@@ -457,7 +457,26 @@ pub struct ServoValve {
     /// from the parameters and inputs when needed; not part of the state).
     #[serde(skip)]
     average: std::cell::RefCell<Option<DitherAverage>>,
+    /// The averaged model's inputs at the last communication step.
+    held: Option<Inputs>,
+    /// The averaged model's last step, where it ran past the communication
+    /// point (its inputs held): the next points are read off it.
+    ahead: Option<Ahead>,
 }
+
+/// A step of the averaged model that ran past the communication point.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+struct Ahead {
+    /// The inputs it was integrated with.
+    u: Inputs,
+    /// The communication point the valve stands at, inside the step.
+    t: f64,
+    step: Dense<N>,
+}
+
+/// The longest step the averaged model takes past communication points
+/// while its inputs are held [s].
+const H_MAX_AHEAD: f64 = 0.1;
 
 /// True when the averaged model is asked for and there is a dither.
 fn wants_average(p: &ValveParams, u: &Inputs) -> bool {
@@ -553,6 +572,8 @@ impl Model for ServoValve {
             flags: EventFlags::default(),
             theory: linear_theory(&params, u.ps),
             average: Default::default(),
+            held: None,
+            ahead: None,
         })
     }
 
@@ -674,15 +695,41 @@ impl Model for ServoValve {
                 let mut ode =
                     ValveOde::new(&p, DitherAverage::slow_inputs(&u), self.t0, self.friction);
                 ode.averaged = Some(avg);
-                let mut x = self.x;
-                self.solver
-                    .advance_to_switch(&ode, &opts, t, t + h, &mut x)?;
+                // inputs held since the last point: the averaged model (no
+                // switches) steps past the points and reads them off its steps
+                let held = self.held == Some(u);
+                // (the host's time may differ from t + h of the last step in
+                // the last bits, as the simulation's own check allows)
+                let at_point = |a: &Ahead| (a.t - t).abs() <= 1e-9 * h;
+                let ahead = self.ahead.filter(|a| held && a.u == u && at_point(a));
+                let t1 = t + h;
+                let (ts, mut x) = ahead.map_or((t, self.x), |a| (a.step.t_end, a.step.x_end));
+                self.ahead = match ahead {
+                    Some(a) if a.step.covers(t1) => {
+                        x = a.step.at(t1);
+                        Some(Ahead { t: t1, ..a })
+                    }
+                    _ if held => {
+                        let opts = SolverOptions {
+                            h_max: H_MAX_AHEAD,
+                            ..opts
+                        };
+                        let step = self.solver.advance_beyond(&ode, &opts, ts, t1, &mut x)?;
+                        Some(Ahead { u, t: t1, step })
+                    }
+                    _ => {
+                        self.solver.advance_to_switch(&ode, &opts, ts, t1, &mut x)?;
+                        None
+                    }
+                };
+                self.held = Some(u);
                 self.x = x;
                 self.friction_after_average(&u);
                 self.report_events(&u, t + h, events);
                 return Ok(());
             }
         }
+        (self.held, self.ahead) = (None, None);
         // integrated on a copy (a failure leaves the state at t), stopping at
         // every stick/slip switch to change the friction law there
         let (mut x, mut friction) = (self.x, self.friction);
