@@ -53,7 +53,7 @@ fn within(a: f64, b: f64, tol: f64, what: &str) {
 fn null_pressure_is_half_supply_by_design_rule_40() {
     let (p, u) = setup();
     // eq. (37): pi = ps / (1 + (α1 d1 X / (α0 d0 Y sinθ))²)
-    let ratio = p.alpha1 * p.d1 * p.x0 / (p.alpha0 * p.d0 * p.y0 * p.theta.sin());
+    let ratio = p.alpha1 * p.d1 * p.x0 / (p.alpha0 * p.d0 * p.y0 * p.sin_theta);
     let pi = u.ps / (1.0 + ratio * ratio);
     within(pi, u.ps / 2.0, 1e-6, "eq. (37) with design rule (40)");
     let (left, _) = pilot::side_areas(&p, 0.0, 0.0);

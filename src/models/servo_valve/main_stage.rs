@@ -50,10 +50,11 @@ fn flows_through<T: Real>(
 /// the lap: the periodic trapezoid rule converges as 1/n² there).
 pub const DITHER_POINTS: usize = 16;
 
-/// sin θ_k at the averaging points θ_k = 2π (k + ½)/n: computed once (the
-/// same expression, so the same numbers), not 16 sines per evaluation.
-fn dither_phases() -> &'static [f64; DITHER_POINTS] {
-    static PHASES: std::sync::OnceLock<[f64; DITHER_POINTS]> = std::sync::OnceLock::new();
+/// The distinct |sin θ_k| at the averaging points θ_k = 2π (k + ½)/n, each
+/// taken by 4 of the n points (twice with each sign: the points are
+/// symmetric about π/2 and π): computed once, not n sines per evaluation.
+fn dither_phases() -> &'static [f64; DITHER_POINTS / 4] {
+    static PHASES: std::sync::OnceLock<[f64; DITHER_POINTS / 4]> = std::sync::OnceLock::new();
     PHASES.get_or_init(|| {
         let n = DITHER_POINTS as f64;
         std::array::from_fn(|k| (2.0 * std::f64::consts::PI * (k as f64 + 0.5) / n).sin())
@@ -64,7 +65,7 @@ fn dither_phases() -> &'static [f64; DITHER_POINTS] {
 /// about `y` (the dither-averaged valve): ⟨Q(y + a·sin θ)⟩. The pressure
 /// drops do not change over the period and each flow is linear in its
 /// metering area, so this is the flow through the period's mean areas
-/// (the same mean as averaging the flows, with 32 openings instead of 96
+/// (the same mean as averaging the flows, with 16 openings instead of 96
 /// square roots).
 pub fn dithered_port_flows<T: Real>(
     p: &ValveParams,
@@ -77,11 +78,15 @@ pub fn dithered_port_flows<T: Real>(
 ) -> PortFlows<T> {
     let (mut pos, mut neg) = (T::cst(0.0), T::cst(0.0));
     for s in dither_phases() {
-        let ys = y + a * s;
-        pos = pos + smooth_opening(ys - p.lap, p.clearance);
-        neg = neg + smooth_opening(-ys - p.lap, p.clearance);
+        // the points at +s and at −s (each twice): opening y + shift − lap
+        // and −(y + shift) − lap
+        let (up, down) = (y + a * s, y - a * s);
+        pos = pos + smooth_opening(up - p.lap, p.clearance);
+        pos = pos + smooth_opening(down - p.lap, p.clearance);
+        neg = neg + smooth_opening(-up - p.lap, p.clearance);
+        neg = neg + smooth_opening(-down - p.lap, p.clearance);
     }
-    let k = p.cd * p.w / DITHER_POINTS as f64;
+    let k = p.cd * p.w / (DITHER_POINTS / 2) as f64;
     flows_through(p, pos * k, neg * k, ps, pt, pa, pb)
 }
 
@@ -91,8 +96,9 @@ mod tests {
     use crate::models::servo_valve::VARIABLES;
     use crate::variables::Store;
 
-    /// The flow through the mean areas is the mean of the flows, wherever
-    /// the spool and the load stand (past the lap, across it, at the stops).
+    /// The flow through the mean areas at the distinct phases is the mean
+    /// of the flows over the period's 16 points, wherever the spool and the
+    /// load stand (past the lap, across it, far open).
     #[test]
     fn mean_area_flows_are_the_mean_flows() {
         let critical = ValveParams::from_store(&Store::new(VARIABLES));
@@ -110,8 +116,9 @@ mod tests {
                 let m = dithered_port_flows(&p, y, a, ps, pt, pa, pb);
                 let n = DITHER_POINTS as f64;
                 let (mut qa, mut qb, mut qs) = (0.0, 0.0, 0.0);
-                for s in dither_phases() {
-                    let q = port_flows(&p, y + a * s, ps, pt, pa, pb);
+                for k in 0..DITHER_POINTS {
+                    let theta = 2.0 * std::f64::consts::PI * (k as f64 + 0.5) / n;
+                    let q = port_flows(&p, y + a * theta.sin(), ps, pt, pa, pb);
                     (qa, qb, qs) = (qa + q.q_a / n, qb + q.q_b / n, qs + q.q_supply / n);
                 }
                 let scale = qs.abs().max(1e-9);

@@ -7,6 +7,7 @@
 //! solved algebraically from continuity (28) at every evaluation).
 
 pub mod dither;
+mod held;
 pub mod main_stage;
 pub mod params;
 pub mod pilot;
@@ -17,10 +18,11 @@ use crate::autodiff::{self, Real};
 use crate::hydraulics::floored_rate;
 use crate::model::StateVar;
 use crate::model::{Event, Model, ModelError, Regime};
-use crate::solver::{Dense, OdeSystem, Rodas4, SolverOptions, SolverStats};
+use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
 use crate::units::P_VACUUM;
 use crate::variables::Store;
 use dither::DitherAverage;
+use held::Ahead;
 use nalgebra::SVector;
 use params::ValveParams;
 pub use pilot::Friction;
@@ -464,20 +466,6 @@ pub struct ServoValve {
     ahead: Option<Ahead>,
 }
 
-/// A step of the averaged model that ran past the communication point.
-#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-struct Ahead {
-    /// The inputs it was integrated with.
-    u: Inputs,
-    /// The communication point the valve stands at, inside the step.
-    t: f64,
-    step: Dense<N>,
-}
-
-/// The longest step the averaged model takes past communication points
-/// while its inputs are held [s].
-const H_MAX_AHEAD: f64 = 0.1;
-
 /// True when the averaged model is asked for and there is a dither.
 fn wants_average(p: &ValveParams, u: &Inputs) -> bool {
     p.dither_averaged && u.dither_amplitude > 0.0
@@ -685,6 +673,11 @@ impl Model for ServoValve {
         events: &mut Vec<Event>,
     ) -> Result<(), ModelError> {
         let u = Inputs::from_store(store);
+        if wants_average(&self.params, &u) && self.read_off_ahead(&u, t, h) {
+            self.friction_after_average(&u);
+            self.report_events(&u, t + h, events);
+            return Ok(());
+        }
         let opts = self.options();
         if wants_average(&self.params, &u) {
             let slot = self.average.get_mut();
@@ -695,37 +688,29 @@ impl Model for ServoValve {
                 let mut ode =
                     ValveOde::new(&p, DitherAverage::slow_inputs(&u), self.t0, self.friction);
                 ode.averaged = Some(avg);
-                // inputs held since the last point: the averaged model (no
-                // switches) steps past the points and reads them off its steps
+                // inputs held since the last point: the averaged model steps
+                // past the points (from the end of the step it stands in)
                 let held = self.held == Some(u);
-                // (the host's time may differ from t + h of the last step in
-                // the last bits, as the simulation's own check allows)
-                let at_point = |a: &Ahead| (a.t - t).abs() <= 1e-9 * h;
-                let ahead = self.ahead.filter(|a| held && a.u == u && at_point(a));
+                let (ts, mut x) = match self.ahead.filter(|a| held && a.stands_at(&u, t, h)) {
+                    Some(a) => (a.step.t_end, a.step.x_end),
+                    None => (t, self.x),
+                };
                 let t1 = t + h;
-                let (ts, mut x) = ahead.map_or((t, self.x), |a| (a.step.t_end, a.step.x_end));
-                self.ahead = match ahead {
-                    Some(a) if a.step.covers(t1) => {
-                        x = a.step.at(t1);
-                        Some(Ahead { t: t1, ..a })
-                    }
-                    _ if held => {
-                        let opts = SolverOptions {
-                            h_max: H_MAX_AHEAD,
-                            ..opts
-                        };
-                        let step = self.solver.advance_beyond(&ode, &opts, ts, t1, &mut x)?;
-                        Some(Ahead { u, t: t1, step })
-                    }
-                    _ => {
-                        self.solver.advance_to_switch(&ode, &opts, ts, t1, &mut x)?;
-                        None
-                    }
+                self.ahead = if held {
+                    let opts = SolverOptions {
+                        h_max: held::H_MAX_AHEAD,
+                        ..opts
+                    };
+                    let step = self.solver.advance_beyond(&ode, &opts, ts, t1, &mut x)?;
+                    Some(Ahead { u, t: t1, step })
+                } else {
+                    self.solver.advance_to_switch(&ode, &opts, ts, t1, &mut x)?;
+                    None
                 };
                 self.held = Some(u);
                 self.x = x;
                 self.friction_after_average(&u);
-                self.report_events(&u, t + h, events);
+                self.report_events(&u, t1, events);
                 return Ok(());
             }
         }

@@ -34,7 +34,8 @@ pub struct ValveParams {
     pub alpha1: f64,
     pub d0: f64,
     pub alpha0: f64,
-    pub theta: f64,
+    /// sin θ of the control orifice's cone angle θ (`cone_theta`): what eq. (26) uses.
+    pub sin_theta: f64,
     pub y0: f64,
     pub a_face: f64,
     pub m: f64,
@@ -81,7 +82,7 @@ impl ValveParams {
             alpha1: r(V::alpha_1),
             d0: r(V::orifice_d0),
             alpha0: r(V::alpha_0),
-            theta: r(V::cone_theta),
+            sin_theta: r(V::cone_theta).sin(),
             y0: r(V::stroke_Y),
             a_face: r(V::face_area_A),
             m: r(V::spool_mass_m),
@@ -162,6 +163,6 @@ impl ValveParams {
 
     /// Control-orifice coefficient α0·π·d0·sinθ (area per unit opening), eq. (26).
     pub fn k_control(&self) -> f64 {
-        self.alpha0 * std::f64::consts::PI * self.d0 * self.theta.sin()
+        self.alpha0 * std::f64::consts::PI * self.d0 * self.sin_theta
     }
 }
