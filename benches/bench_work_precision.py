@@ -83,6 +83,34 @@ def cs_loop(host, n, step=True):
     return ys, c1 - c0, w1 - w0
 
 
+def fmi_call_cost(fmu, exp, n, repeat):
+    """fmpy's own CPU cost of one FMI call [s]: the doStep loop with each doStep replaced by the
+    cheapest call into the FMU, fmi2SetDebugLogging(off, no categories) through fmpy's checking
+    wrapper behind one Python method (as FMU2Slave.doStep is), minus the loop without it. What the
+    FMU does in that call (find the instance, check its state) is in it too: an upper bound."""
+    host = Host(fmu, exp, {})
+    sdl, comp = host.slave.fmi2SetDebugLogging, host.slave.component
+
+    def one_call(t, h):
+        return sdl(comp, 0, 0, None)
+
+    def loop(call):
+        host.init()
+        gc.disable()
+        c0 = time.process_time()
+        for k in range(n):
+            call(k * H, H)
+            host.get()
+        c1 = time.process_time()
+        gc.enable()
+        return c1 - c0
+
+    calls = min(loop(one_call) for _ in range(repeat))
+    empty = min(loop(lambda t, h: None) for _ in range(repeat))
+    host.free()
+    return max(calls - empty, 0.0) / n
+
+
 def cs_point(fmu, exp, rel_tol, n, repeat):
     """Our co-simulation at rel_tol: outputs, FMU CPU s, loop CPU s, host CPU s, wall s, solver totals."""
     host = Host(fmu, exp, {"rel_tol": rel_tol})
@@ -294,6 +322,7 @@ def main():
     results = []
     startup_cpu = me_startup(Fmu("ServoValve", args.fmu_dir), CASES[0], repeat)
     rhs_cost = rhs_callback_cost(Fmu("ServoValve", args.fmu_dir))
+    call_cost = fmi_call_cost(Fmu("ServoValve", args.fmu_dir), CASES[0], n, max(repeat, 5))
     print(f"work-precision, {stop:g} s simulated, 1 ms grid, best of {repeat}; times per simulated second")
     for exp in cases:
         fmu = Fmu(exp.model, args.fmu_dir)
@@ -336,6 +365,17 @@ def main():
           "initialisation not timed either; one right-hand side as fmpy's CVode callback makes it — setTime, "
           f"setContinuousStates, getDerivatives through fmpy, the valve's evaluation included — costs "
           f"{rhs_cost * 1e6:.1f} µs CPU, so of CVode's time at least RHS evaluations × that is the Python host)")
+    print(f"\n(fmpy's own cost of one FMI call, the cheapest call into the FMU in the doStep's place — "
+          f"fmi2SetDebugLogging(off) through fmpy's wrapper behind one Python method: {call_cost * 1e6:.2f} µs "
+          f"CPU, {call_cost * n / stop * 1e3:.2f} ms per simulated second at 1 ms steps; it is in \"our CS\" "
+          "above; the FMU's own time is that column minus it)")
+    for res in results:
+        for p in res["cs"]:
+            if abs(p["tol"] - 1e-6) < 1e-12:
+                own = p["cpu_ms"] - call_cost * n / stop * 1e3
+                print(f"  {res['label']}, rel_tol 1e-6: {p['cpu_ms']:.2f} ms with fmpy's call "
+                      f"({1e3 / p['cpu_ms']:.0f}× real time), {own:.2f} ms the FMU's own "
+                      f"({1e3 / own:.0f}×)" if own > 0 else "")
 
     print("\n### equal accuracy: the cheapest run of each method at or below each error level\n")
     print("| experiment | error ≤ | our CS: CPU ms (rel_tol) | fmpy + CVode: CPU ms (rtol) | ratio |")
