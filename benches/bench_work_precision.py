@@ -105,8 +105,11 @@ def fmi_call_cost(fmu, exp, n, repeat):
         gc.enable()
         return c1 - c0
 
-    calls = min(loop(one_call) for _ in range(repeat))
-    empty = min(loop(lambda t, h: None) for _ in range(repeat))
+    # interleaved, so that a slow minute of the machine hits both loops
+    calls, empty = math.inf, math.inf
+    for _ in range(repeat):
+        calls = min(calls, loop(one_call))
+        empty = min(empty, loop(lambda t, h: None))
     host.free()
     return max(calls - empty, 0.0) / n
 
@@ -322,7 +325,7 @@ def main():
     results = []
     startup_cpu = me_startup(Fmu("ServoValve", args.fmu_dir), CASES[0], repeat)
     rhs_cost = rhs_callback_cost(Fmu("ServoValve", args.fmu_dir))
-    call_cost = fmi_call_cost(Fmu("ServoValve", args.fmu_dir), CASES[0], n, max(repeat, 5))
+    call_cost = fmi_call_cost(Fmu("ServoValve", args.fmu_dir), CASES[0], n, max(repeat, 9))
     print(f"work-precision, {stop:g} s simulated, 1 ms grid, best of {repeat}; times per simulated second")
     for exp in cases:
         fmu = Fmu(exp.model, args.fmu_dir)
