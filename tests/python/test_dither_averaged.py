@@ -87,3 +87,56 @@ def test_an_unknown_dither_model_is_refused_by_name(servo_md, servo_unzipped, se
     text = " ".join(r[3] for r in log.errors())
     assert "dither_model" in text and '"resolved"' in text and '"averaged"' in text, log.dump()
     slave.freeInstance()
+
+
+def test_held_inputs_are_stepped_past_and_a_state_saved_inside_a_step_restores(
+        servo_md, servo_unzipped, servo_vr, log):
+    """Through the FMI ABI: while the averaged valve's inputs are held it steps past the
+    communication points (logSolver counts its steps: a handful for 200 points once it has
+    settled, where landing on each point takes one or more a point); a host that sets an
+    input to the value it already has is holding it (the same numbers, bit for bit); and an
+    FMU state saved inside a long step — got, or serialised and read back — restores the run
+    bit for bit."""
+    import re
+
+    from conftest import new_slave
+
+    slave = new_slave(servo_md, servo_unzipped, name="held", logger=log.callbacks)
+    slave.setDebugLogging(True, ["logSolver"])
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.setString([servo_vr["dither_model"]], ["averaged"])
+    slave.setReal([servo_vr["dither_amplitude"]], [3.0 * MA])
+    slave.exitInitializationMode()
+    vi, vy = servo_vr["i_diff"], servo_vr["y_spool"]
+    h = 1e-3
+
+    def run(k0, k1, set_every_step=False):
+        ys = []
+        for k in range(k0, k1):
+            if k == 100 or set_every_step:
+                slave.setReal([vi], [10.0 * MA])
+            slave.doStep(k * h, h)
+            ys.append(slave.getReal([vy])[0])
+        return ys
+
+    def steps_logged():
+        msgs = [r[3] for r in log.select(category="logSolver")]
+        return sum(int(m.group(1)) for m in (re.search(r"(\d+) steps accepted", t) for t in msgs) if m)
+
+    run(0, 400)
+    state = slave.getFMUstate()
+    blob = slave.serializeFMUstate(state)
+    log.clear()
+    first = run(400, 600)
+    steps = steps_logged()
+    assert steps <= 10, f"{steps} steps for 200 held points, settled"
+    slave.setFMUstate(state)
+    assert run(400, 600, set_every_step=True) == first
+    again = slave.deSerializeFMUstate(blob)
+    slave.setFMUstate(again)
+    assert run(400, 600) == first
+    slave.freeFMUstate(again)
+    slave.freeFMUstate(state)
+    slave.terminate()
+    slave.freeInstance()
