@@ -727,6 +727,8 @@ impl Rodas4 {
     /// interpolated (untouched on failure). For a caller whose system stays
     /// the same past `t1` (inputs held), so that the next interval can be
     /// read off the same step and the integration go on from its end.
+    /// `None` (with `x` at `t1`) where no step was taken past `t1`: an empty
+    /// interval, or one below the resolution of `t`.
     pub fn advance_beyond<const N: usize, S: OdeSystem<N>>(
         &mut self,
         sys: &S,
@@ -734,25 +736,16 @@ impl Rodas4 {
         t0: f64,
         t1: f64,
         x: &mut [f64; N],
-    ) -> Result<Dense<N>, SolverError> {
+    ) -> Result<Option<Dense<N>>, SolverError> {
         let mut v = SVector::<f64, N>::from_column_slice(x);
-        let x_start = v;
         match self.run(sys, opts, t0, t1, &mut v, Goal::Beyond)? {
             Reached::Beyond(dense) => {
                 *x = dense.at(t1);
-                Ok(dense)
+                Ok(Some(dense))
             }
-            // an empty interval, or the rest below the resolution of t
             _ => {
                 x.copy_from_slice(v.as_slice());
-                Ok(Dense {
-                    t_start: t0,
-                    t_end: t1,
-                    x_start: x_start.into(),
-                    x_end: *x,
-                    c2: [0.0; N],
-                    c3: [0.0; N],
-                })
+                Ok(None)
             }
         }
     }

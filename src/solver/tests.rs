@@ -354,7 +354,8 @@ fn advance_beyond_reads_the_grid_off_longer_steps() {
                 let (ts, mut xs) = dense.map_or((0.0, x), |d| (d.t_end, d.x_end));
                 let d = solver
                     .advance_beyond(&osc, &opts, ts, t1, &mut xs)
-                    .expect("integration succeeds");
+                    .expect("integration succeeds")
+                    .expect("a step past t1");
                 assert!(d.covers(t1) && d.t_start >= ts);
                 dense = Some(d);
                 xs
@@ -366,6 +367,12 @@ fn advance_beyond_reads_the_grid_off_longer_steps() {
     // decayed below its tolerance by 0.2 s: the steps grow to h_max
     let late = solver.stats.accepted - steps_at_half;
     assert!(late <= 10, "{late} steps for the 200 points after 0.2 s");
+    // an empty interval takes no step and gives none
+    let before = x;
+    let none = solver
+        .advance_beyond(&osc, &opts, 0.4, 0.4, &mut x)
+        .unwrap();
+    assert!(none.is_none() && x == before);
 }
 
 /// Landing exactly on `t1` and remembering the un-shortened step.

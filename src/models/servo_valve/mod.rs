@@ -702,7 +702,7 @@ impl Model for ServoValve {
                         ..opts
                     };
                     let step = self.solver.advance_beyond(&ode, &opts, ts, t1, &mut x)?;
-                    Some(Ahead { u, t: t1, step })
+                    step.map(|step| Ahead { u, t: t1, step })
                 } else {
                     self.solver.advance_to_switch(&ode, &opts, ts, t1, &mut x)?;
                     None
