@@ -183,8 +183,10 @@ def test_a_live_viewer_receives_the_session(tmp_path):
         assert r.returncode == 0, r.stdout + r.stderr
         assert "Breakpoint 1: guide.straightness_error < -5 um" in r.stdout
         after = tmp_path / "after.png"
-        deadline = time.monotonic() + 60
-        while True:  # the viewer takes a moment to ingest and draw
+        # the viewer takes a moment to ingest and draw, on a loaded machine (software Vulkan,
+        # the rest of the suite beside it) once more than a minute: up to 3 minutes
+        deadline = time.monotonic() + 180
+        while True:
             time.sleep(2)
             client.save_screenshot(str(after))
             time.sleep(1)
