@@ -647,8 +647,8 @@ impl Rodas4 {
     }
 
     /// One trial step of exactly `h` from `(t, x)`, without error control
-    /// (forms its own linearisation). Returns the new state and the local
-    /// error estimate; for order tests.
+    /// (forms its own linearisation). Returns the new state, the local
+    /// error estimate and the step's dense output; for order tests.
     #[cfg(test)]
     pub(crate) fn fixed_step<const N: usize, S: OdeSystem<N>>(
         &mut self,
@@ -657,31 +657,14 @@ impl Rodas4 {
         t: f64,
         h: f64,
         x: &SVector<f64, N>,
-    ) -> Option<(SVector<f64, N>, SVector<f64, N>)> {
+    ) -> Option<(SVector<f64, N>, SVector<f64, N>, Dense<N>)> {
         let tol = Tol::new(opts);
         let f0 = self.eval(sys, t, x);
         let lin = self.linearise(sys, &tol, t, x, f0)?;
         match self.trial(sys, &lin, t, h, x) {
-            Trial::Done { x_new, err, .. } => Some((x_new, err)),
-            _ => None,
-        }
-    }
-
-    /// One trial step of exactly `h` with its dense output; for order tests.
-    #[cfg(test)]
-    pub(crate) fn fixed_dense<const N: usize, S: OdeSystem<N>>(
-        &mut self,
-        sys: &S,
-        opts: &SolverOptions<N>,
-        t: f64,
-        h: f64,
-        x: &SVector<f64, N>,
-    ) -> Option<Dense<N>> {
-        let tol = Tol::new(opts);
-        let f0 = self.eval(sys, t, x);
-        let lin = self.linearise(sys, &tol, t, x, f0)?;
-        match self.trial(sys, &lin, t, h, x) {
-            Trial::Done { x_new, stages, .. } => Some(Dense::new(t, t + h, x, &x_new, &stages)),
+            Trial::Done { x_new, err, stages } => {
+                Some((x_new, err, Dense::new(t, t + h, x, &x_new, &stages)))
+            }
             _ => None,
         }
     }

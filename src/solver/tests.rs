@@ -127,7 +127,7 @@ fn fixed_step_global_order_is_four() {
         let mut solver = Rodas4::new();
         let mut x = mixed_x0();
         for k in 0..n {
-            let (x_new, _) = solver
+            let (x_new, _, _) = solver
                 .fixed_step(&Mixed, &opts, k as f64 * h, h, &x)
                 .expect("finite step");
             x = x_new;
@@ -155,7 +155,7 @@ fn local_error_and_estimate_orders() {
     let mut loc = Vec::new();
     for h in [0.1, 0.05, 0.025] {
         let mut solver = Rodas4::new();
-        let (x1, err) = solver
+        let (x1, err, _) = solver
             .fixed_step(&Mixed, &opts, t0, h, &x0)
             .expect("finite step");
         est.push(max_abs(&err));
@@ -226,7 +226,7 @@ fn l_stable_single_step() {
     // y − cos t starts at 1, so the exact deviation after the step is ~0.
     let mut solver = Rodas4::new();
     let x0 = SVector::<f64, 1>::new(2.0);
-    let (x1, _) = solver
+    let (x1, _, _) = solver
         .fixed_step(&sys, &opts, 0.0, 1.0, &x0)
         .expect("finite step");
     let dev = (x1[0] - 1.0_f64.cos()).abs();
@@ -311,8 +311,8 @@ fn dense_output_order_three() {
     let x0 = mixed_exact(t);
     let err = |h: f64, s: f64| {
         let mut solver = solver;
-        let d = solver
-            .fixed_dense(&Mixed, &opts, t, h, &x0)
+        let (_, _, d) = solver
+            .fixed_step(&Mixed, &opts, t, h, &x0)
             .expect("finite step");
         max_abs(&(SVector::from(d.at(t + s * h)) - mixed_exact(t + s * h)))
     };
@@ -325,7 +325,8 @@ fn dense_output_order_three() {
         );
     }
     // at its ends it is the step's own states
-    let d = solver.fixed_dense(&Mixed, &opts, t, 0.05, &x0).unwrap();
+    let (x1, _, d) = solver.fixed_step(&Mixed, &opts, t, 0.05, &x0).unwrap();
+    assert_eq!(SVector::from(d.x_end), x1);
     assert_eq!(d.at(t), d.x_start);
     assert_eq!(d.at(t + 0.05), d.x_end);
 }

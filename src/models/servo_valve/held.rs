@@ -14,22 +14,22 @@ use serde::{Deserialize, Serialize};
 /// while its inputs are held [s].
 pub const H_MAX_AHEAD: f64 = 0.1;
 
-/// A step of the averaged model that ran past the communication point.
+/// A step of the averaged model that ran past the communication point,
+/// integrated with the inputs the model holds (`ServoValve::held`: the two
+/// are set together, and the step dropped wherever the inputs change).
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct Ahead {
-    /// The inputs it was integrated with.
-    pub u: Inputs,
     /// The communication point the valve stands at, inside the step.
     pub t: f64,
     pub step: Dense<N>,
 }
 
 impl Ahead {
-    /// True when made for the inputs `u` and standing at the point `t` (the
-    /// host's `t` may differ from the last `t + h` in its last bits, as the
-    /// simulation's own check of the communication point allows).
-    pub fn stands_at(&self, u: &Inputs, t: f64, h: f64) -> bool {
-        self.u == *u && (self.t - t).abs() <= 1e-9 * h
+    /// True when standing at the point `t` (the host's `t` may differ from
+    /// the last `t + h` in its last bits, as the simulation's own check of
+    /// the communication point allows).
+    pub fn stands_at(&self, t: f64, h: f64) -> bool {
+        (self.t - t).abs() <= 1e-9 * h
     }
 }
 
@@ -40,7 +40,7 @@ impl ServoValve {
         let t1 = t + h;
         let held = self.held == Some(*u);
         match self.ahead.as_mut() {
-            Some(a) if held && a.stands_at(u, t, h) && a.step.covers(t1) => {
+            Some(a) if held && a.stands_at(t, h) && a.step.covers(t1) => {
                 self.x = a.step.at(t1);
                 a.t = t1;
                 true

@@ -691,7 +691,7 @@ impl Model for ServoValve {
                 // inputs held since the last point: the averaged model steps
                 // past the points (from the end of the step it stands in)
                 let held = self.held == Some(u);
-                let (ts, mut x) = match self.ahead.filter(|a| held && a.stands_at(&u, t, h)) {
+                let (ts, mut x) = match self.ahead.filter(|a| held && a.stands_at(t, h)) {
                     Some(a) => (a.step.t_end, a.step.x_end),
                     None => (t, self.x),
                 };
@@ -702,7 +702,7 @@ impl Model for ServoValve {
                         ..opts
                     };
                     let step = self.solver.advance_beyond(&ode, &opts, ts, t1, &mut x)?;
-                    step.map(|step| Ahead { u, t: t1, step })
+                    step.map(|step| Ahead { t: t1, step })
                 } else {
                     self.solver.advance_to_switch(&ode, &opts, ts, t1, &mut x)?;
                     None
