@@ -1,7 +1,7 @@
 //! Torque motor and flapper: eqs. (1)-(25) of Oshima & Kanai (1958).
 
 use super::params::ValveParams;
-use crate::autodiff::Real;
+use crate::autodiff::{Dual, Real};
 use crate::units::MU0;
 
 /// Pole forces for armature angle `theta` and effective magnetising current `i_eff`.
@@ -66,14 +66,12 @@ pub fn hysteresis_rate<T: Real>(p: &ValveParams, i_applied: T, i_eff: T) -> T {
 }
 
 /// `∂ hysteresis_rate / ∂ i_applied`: 1/τ outside the play band (the
-/// target moves with the current), 0 inside it (the same branches).
+/// target moves with the current), 0 inside it — the tangent of
+/// [`hysteresis_rate`] itself, so its branches are the same ones.
 #[inline]
 pub fn hysteresis_rate_slope(p: &ValveParams, i_applied: f64, i_eff: f64) -> f64 {
-    if i_eff < i_applied - p.i_coercive || i_eff > i_applied + p.i_coercive {
-        1.0 / p.tau_eddy
-    } else {
-        0.0
-    }
+    let rate = hysteresis_rate(p, Dual::<1>::var(i_applied, 0), Dual::new(i_eff, [0.0]));
+    rate.eps[0]
 }
 
 /// Angular acceleration of the armature, eq. (22): J θ̈ = 2 lg (F1 − F2) − bf θ̇ − kP θ − nozzle contact.
