@@ -62,11 +62,16 @@ def expand(point):
     return out
 
 
+REST_WINDOW = 0.1  # [s] ten periods of the paper's 100 Hz dither (viewer/src/demo.rs alike)
+
+
 def metrics(r, target, feed_rate, t_cut):
     """The demo's summary figures of one run (SI units)."""
     t, x = r["t"], r["x_table"]
     cruise = (np.abs(r["v_ref"] - feed_rate) < 1e-9) & (t < t_cut)
-    x_end = x[-1]
+    # where the table rests: the mean over the last REST_WINDOW (the resolved valve's 100 Hz
+    # dither moves it by a few um; one sample would depend on the dither's phase), as the demo
+    x_end = x[t > t[-1] - REST_WINDOW].mean() if t[-1] - t[0] > 2 * REST_WINDOW else x[-1]
     off = np.nonzero(np.abs(x - x_end) > 10e-6)[0]
     settle = t[off[-1]] if len(off) else t[0]
     late = t > min(0.5, t[-1] / 2)  # after the start-up transient

@@ -124,17 +124,21 @@ fn sines_of_1_5_and_20_hz_follow_the_resolved_period_mean() {
 }
 
 #[test]
-fn the_describing_function_amplitude_nears_the_resolved_one_as_the_dither_grows() {
+fn the_ripple_in_the_flows_is_the_resolved_spools_and_the_describing_function_overestimates_it_at_small_dither(
+) {
     // the spool's 100 Hz amplitude in the resolved model (first harmonic,
-    // 0.1 ms steps, after 50 ms) against the averaged model's describing-
-    // function amplitude: measured +24 % at 3 mA (the resolved spool dwells
-    // at each reversal, which the describing function of a sliding spool
-    // ignores), +5 % at 5 mA, +0.4 % at 10 mA
+    // 0.1 ms steps, after 50 ms) against the averaged model's: its ripple
+    // (what the flows see, from the resolved model's own periodic motion at
+    // null, integrated at other steps and tolerance) measured within 0.2 %;
+    // the describing function of a sliding spool (its velocity amplitude,
+    // which the friction average keeps, over ω) +24 % at 3 mA (the
+    // resolved spool dwells at each reversal, which it ignores), +5 % at
+    // 5 mA, +0.4 % at 10 mA
     use hydroservo::models::servo_valve::dither::DitherAverage;
     use hydroservo::models::servo_valve::params::ValveParams;
     use hydroservo::models::servo_valve::Inputs;
     use hydroservo::variables::Store;
-    let mut errors = vec![];
+    let (mut ripple, mut df) = (vec![], vec![]);
     for amp in [3.0, 5.0, 10.0] {
         let mut s = common::started(|s: &mut Sim| set(s, V::dither_amplitude, amp * MA));
         let h = 1e-4;
@@ -148,18 +152,19 @@ fn the_describing_function_amplitude_nears_the_resolved_one_as_the_dither_grows(
                 b += y * th.cos() / 250.0;
             }
         }
+        let resolved = (a * a + b * b).sqrt();
         let mut store = Store::new(hydroservo::models::servo_valve::VARIABLES);
         store.set_real(V::dither_amplitude as u32, amp * MA);
         let avg = DitherAverage::new(
             &ValveParams::from_store(&store),
             &Inputs::from_store(&store),
         );
-        errors.push(avg.y_amplitude / (a * a + b * b).sqrt() - 1.0);
+        ripple.push(avg.y_amplitude / resolved - 1.0);
+        df.push(avg.v_amplitude / (2.0 * std::f64::consts::PI * F_DITHER) / resolved - 1.0);
     }
-    assert!(errors[0] > 0.0 && errors[0] < 0.35, "{errors:?}");
-    assert!(
-        errors[1].abs() < 0.1 && errors[2].abs() < 0.02,
-        "{errors:?}"
-    );
-    assert!(errors[2].abs() < errors[1].abs() && errors[1].abs() < errors[0].abs());
+    eprintln!("ripple {ripple:?}, describing function {df:?}");
+    assert!(ripple.iter().all(|e| e.abs() < 0.01), "{ripple:?}");
+    assert!(df[0] > 0.15 && df[0] < 0.35, "{df:?}");
+    assert!(df[1].abs() < 0.1 && df[2].abs() < 0.02, "{df:?}");
+    assert!(df[2].abs() < df[1].abs() && df[1].abs() < df[0].abs());
 }

@@ -13,6 +13,10 @@ use rerun::blueprint::{Blueprint, Grid, TimePanel, TimeSeriesView};
 use std::path::Path;
 
 /// The overview's series: (entity, model, variable, display factor).
+/// The stretch at the run's end over which the table's rest position is
+/// averaged [s]: ten periods of the paper's 100 Hz dither.
+const REST_WINDOW: f64 = 0.1;
+
 const SERIES: [(&str, &str, &str, f64); 7] = [
     ("x_table", "FeedAxis", "x_table", 1e3),
     ("x_ref", "FeedAxis", "x_ref", 1e3),
@@ -159,8 +163,20 @@ pub fn run(out: &mut Output, ssp: Option<&Path>, sets: &[String]) -> Result<Stri
             .map_err(|e| e.to_string())?;
     }
     own.flush_blocking().map_err(|e| e.to_string())?;
-    let final_x = p(&mut m, axis, "x_table")?;
     m.finish()?;
+    // where the table rests: the mean over the run's last REST_WINDOW (the
+    // resolved valve's dither moves it by a few um at 100 Hz; a sample of
+    // that ripple would depend on the dither's phase at the last step)
+    let t_end = times.last().copied().unwrap_or(sys.start);
+    let last: Vec<f64> = times
+        .iter()
+        .zip(&rows)
+        .filter(|(t, _)| **t > t_end - REST_WINDOW)
+        .map(|(_, r)| r[0])
+        .collect();
+    let final_x = last.iter().sum::<f64>() / last.len().max(1) as f64;
+    let ripple =
+        last.iter().fold(f64::MIN, |a, x| a.max(*x)) - last.iter().fold(f64::MAX, |a, x| a.min(*x));
 
     let mut s = format!(
         "NC positioning move {x0:.2} m -> {target:.2} m at {:.0} mm/s, {f_cut:.0} N cutting force from t = {t_cut} s ({})\n",
@@ -179,9 +195,11 @@ pub fn run(out: &mut Output, ssp: Option<&Path>, sets: &[String]) -> Result<Stri
         final_x * 1e3
     );
     s += &format!(
-        "  overshoot {:.2} um; final position error {:.2} um\n",
+        "  overshoot {:.2} um; final position error {:.2} um (mean over the last {:.1} s; the table's ripple there {:.2} um peak to peak)\n",
         (x_max - target).max(0.0) * 1e6,
-        (target - final_x) * 1e6
+        (target - final_x) * 1e6,
+        REST_WINDOW,
+        ripple.max(0.0) * 1e6
     );
     if n_cruise > 0 {
         s += &format!(

@@ -11,6 +11,8 @@
 //!    linear response at the dither frequency about null (the exact
 //!    Jacobian of the friction-free right-hand side), with the friction's
 //!    describing function as an equivalent damping, solved self-consistently;
+//!    the spool's ripple in the flows from the resolved model's own periodic
+//!    motion at null (`resolved::spool_ripple`);
 //! 3. the friction the slow spool motion `v̄` sees: the Stribeck law
 //!    averaged over one period of `v̄ + a_v·sin θ`, tabulated in `v̄`.
 
@@ -256,7 +258,12 @@ impl DitherAverage {
             }
         }
         avg.v_amplitude = 0.5 * (lo + up);
-        avg.y_amplitude = avg.v_amplitude / w;
+        // the flows see the spool where it is: the resolved spool dwells at
+        // each reversal, which the sliding spool's describing function
+        // leaves out (+24 % at 3 mA), so its ripple is the resolved model's
+        // own first harmonic (should that integration fail, the describing
+        // function's); the friction average keeps the sliding amplitude
+        avg.y_amplitude = super::resolved::spool_ripple(p, u).map_or(avg.v_amplitude / w, |r| r.y);
         avg.table = StribeckTable::new(avg.v_amplitude, p.v_stribeck);
         avg
     }

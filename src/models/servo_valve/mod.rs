@@ -11,6 +11,7 @@ mod held;
 pub mod main_stage;
 pub mod params;
 pub mod pilot;
+mod resolved;
 pub mod torque_motor;
 pub mod variables;
 
@@ -26,6 +27,7 @@ use held::Ahead;
 use nalgebra::SVector;
 use params::ValveParams;
 pub use pilot::Friction;
+use resolved::Resolved;
 use serde::{Deserialize, Serialize};
 pub use variables::{V, VARIABLES};
 
@@ -715,33 +717,15 @@ impl Model for ServoValve {
             }
         }
         (self.held, self.ahead) = (None, None);
-        // integrated on a copy (a failure leaves the state at t), stopping at
-        // every stick/slip switch to change the friction law there
-        let (mut x, mut friction) = (self.x, self.friction);
-        let mut t0 = t;
-        for _ in 0..MAX_SWITCHES_PER_STEP {
-            let ode = ValveOde::new(&self.params, u, self.t0, friction);
-            match self
-                .solver
-                .advance_to_switch(&ode, &opts, t0, t + h, &mut x)?
-            {
-                None => {
-                    self.x = x;
-                    self.friction = friction;
-                    self.report_events(&u, t + h, events);
-                    return Ok(());
-                }
-                Some(ts) => {
-                    friction = next_friction(&self.params, &u, friction, &mut x);
-                    t0 = ts;
-                }
-            }
-        }
-        Err(ModelError::TooManySwitches {
-            limit: MAX_SWITCHES_PER_STEP,
-            t,
-            t_end: t + h,
-        })
+        let run = Resolved {
+            p: &self.params,
+            u: &u,
+            t0: self.t0,
+            opts: &opts,
+        };
+        (self.x, self.friction) = run.step(&mut self.solver, t, t + h, self.x, self.friction)?;
+        self.report_events(&u, t + h, events);
+        Ok(())
     }
 
     fn write_outputs(&self, store: &mut Store, _t: f64) {
