@@ -167,3 +167,45 @@ def test_the_fmus_record_to_rerun_inside_libcosim(tmp_path):
     assert np.abs(x[1:] - r["x_table"]).max() < 1e-9
     t, h_um = series(read(rec["guide"]), "/guide/film/H")
     assert np.abs(np.asarray(h_um)[1:] * 1e-6 - r["H_film"]).max() < 1e-12
+
+
+def demo_figures(summary):
+    """The Rust demo's printed figures: positioning time [s], final position error, steady
+    following error, straightness over the waviness and its peak after the cut, film range [um]."""
+    import re
+
+    def num(pattern):
+        m = re.search(pattern, summary)
+        assert m, f"{pattern!r} not in the demo's summary:\n{summary}"
+        return [float(g) for g in m.groups()]
+
+    (t_pos,) = num(r"positioning time ([0-9.]+) s")
+    (final,) = num(r"final position error ([0-9.-]+) um")
+    (follow,) = num(r"steady following error ([0-9.-]+) um")
+    straight, peak = num(r"waviness ([0-9.]+) um; peak ([0-9.]+) um")
+    film = num(r"film thickness ([0-9.]+) \.\. ([0-9.]+) um")
+    return {"positioning time": t_pos, "final position error": final, "following error": follow,
+            "straightness": straight, "straightness peak": peak, "film min": film[0], "film max": film[1]}
+
+
+def test_the_dither_averaged_valve_gives_the_demos_figures(rust_demo, tmp_path):
+    """NCAxis.ssp with the valve's dither_model = averaged against the SSP's resolved valve
+    (docs/dither_averaging.md): the table's rest position (the mean over the last 0.1 s: the
+    resolved valve's dither moves the table 3.1 um peak to peak at 100 Hz) within 1 um, measured
+    0.01 um (2.2 um while the averaged spool's ripple was the describing function's, 24 % too
+    large); positioning time within 10 ms (Gauss-Seidel against Jacobi: 9 ms), following error
+    within 1 % and the film and straightness within 0.1 um (halving the step: < 1 %, 0.22 um)."""
+    r = subprocess.run([str(viewer_binary()), "demo", "--out", str(tmp_path), "--no-open",
+                        "--no-fmu-recording", "--set", "valve.dither_model=averaged"],
+                       capture_output=True, text=True, timeout=600,
+                       env={**os.environ, "HYDROSERVO_FMU_DIR": str(FMU_DIR)})
+    assert r.returncode == 0, r.stderr
+    res, avg = demo_figures(rust_demo["summary"]), demo_figures(r.stdout)
+    gap = {k: avg[k] - res[k] for k in res}
+    assert abs(gap["final position error"]) < 1.0, (res, avg)
+    assert abs(gap["positioning time"]) <= 0.010, (res, avg)
+    assert abs(gap["following error"]) < 0.01 * abs(res["following error"]), (res, avg)
+    for k in ("straightness", "straightness peak", "film min", "film max"):
+        assert abs(gap[k]) < 0.1, (k, res, avg)
+    # the rest position is the resolved run's mean, not one sample of its ripple
+    assert "ripple there 3." in rust_demo["summary"], rust_demo["summary"]
