@@ -57,9 +57,11 @@ class Terminal:
 
 
 def orange_in(img):
-    """Orange (WARN) pixels in the session log, the lower panel's left half."""
+    """Orange (WARN) pixels in the session log: the left half below the plots. The viewer
+    sizes its panels itself (the log's last row measured at 0.73 and at 0.81 of the height in
+    two runs alike), so the whole lower half is searched; no plot there is orange."""
     h, w, _ = img.shape
-    log = img[int(0.58 * h):int(0.76 * h), : w // 2]
+    log = img[int(0.5 * h):int(0.95 * h), : w // 2]
     return int(((log[:, :, 0] > 0.8) & (log[:, :, 1] > 0.4) & (log[:, :, 1] < 0.75) & (log[:, :, 2] < 0.3)).sum())
 
 
