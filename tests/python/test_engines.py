@@ -286,3 +286,69 @@ def test_model_exchange_under_explicit_euler_at_half_the_documented_step(model, 
     assert errors[0] < EULER_ACCURACY[case], f"{case}: Euler at {h:.2e} s is {errors[0]:.1e} of the range off CVode"
     ratio = errors[0] / errors[1]
     assert 1.6 < ratio < 2.5, f"{model}: error {errors[0]:.2e} -> {errors[1]:.2e} when the step halves (ratio {ratio:.2f})"
+
+
+def averaged_ssp(tmp_path):
+    """NCAxis.ssp with the valve's parameter set asking for dither_model = "averaged" (an SSV
+    String binding beside its dither_amplitude), written to tmp_path."""
+    import zipfile
+
+    out = tmp_path / "NCAxisAveraged.ssp"
+    amp = '<ssv:Parameter name="dither_amplitude">'
+    with zipfile.ZipFile(SSP) as src, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "SystemStructure.ssd":
+                ssd = data.decode()
+                assert ssd.count(amp) == 1, "the valve's parameter set is not where it was"
+                ssd = ssd.replace(amp, '<ssv:Parameter name="dither_model"><ssv:String value="averaged"/>'
+                                       '</ssv:Parameter>\n                  ' + amp)
+                data = ssd.encode()
+            dst.writestr(item, data)
+    return out
+
+
+def at_rest(r):
+    """The table's rest position (the mean over the last 0.1 s) and its ripple there [m]."""
+    t, x = np.asarray(r["t"]), np.asarray(r["x_table"])
+    last = x[t > t[-1] - 0.1]
+    return last.mean(), np.ptp(last)
+
+
+@pytest.fixture(scope="module")
+def averaged_fmpy(tmp_path_factory):
+    ssp = averaged_ssp(tmp_path_factory.mktemp("averaged"))
+    return ssp, nc_axis_fmpy.run(1e-3, 8.0, ssp, jacobi=True)
+
+
+def test_libcosim_and_ecos_run_the_dither_averaged_ssp(averaged_fmpy, jacobi, tmp_path):
+    """The averaged valve through the SSP's own parameter binding (a String) in libcosim and
+    ecos: both pass it on (the table rests without the resolved valve's 3.1 um ripple at 100 Hz)
+    and rest where fmpy's Jacobi master puts it (measured: the same to 1 nm), within 1 um of the
+    resolved system's rest position (measured 0.004 um with fmpy)."""
+    import nc_axis_libcosim
+
+    ssp, ref = averaged_fmpy
+    x_ref, ripple_ref = at_rest(ref)
+    x_res, ripple_res = at_rest(jacobi)
+    assert ripple_ref < 0.05e-6 < 2e-6 < ripple_res, (ripple_ref, ripple_res)
+    assert abs(x_ref - x_res) < 1e-6, (x_ref, x_res)
+    runs = {"libcosim": nc_axis_libcosim.run(1e-3, 8.0, ssp=ssp)}
+    if have("ecospy"):
+        runs["ecos"] = engine("ecos-ssp", ssp, 8.0, tmp_path / "ecos.npz")[1]
+    for name, r in runs.items():
+        x, ripple = at_rest(r)
+        assert ripple < 0.05e-6, f"{name}: the table still ripples {ripple * 1e6:.3f} um: resolved"
+        assert abs(x - x_ref) < 0.05e-6, f"{name}: rests {(x - x_ref) * 1e6:.3f} um from fmpy's"
+
+
+@needs_oms
+@pytest.mark.xfail(strict=True, reason=(
+    "OMSimulator 3.0 does not pass the SSP's String parameter binding (dither_model) to the "
+    "FMU and says nothing: the valve stays resolved, the table ripples 3.1 um at rest"))
+def test_omsimulator_runs_the_dither_averaged_ssp(averaged_fmpy, tmp_path):
+    ssp, ref = averaged_fmpy
+    _, r = engine("oms-ssp", ssp, 8.0, tmp_path / "oms.npz")
+    x, ripple = at_rest(r)
+    assert ripple < 0.05e-6, f"the table ripples {ripple * 1e6:.3f} um: the valve is resolved"
+    assert abs(x - at_rest(ref)[0]) < 0.05e-6
