@@ -193,8 +193,10 @@ def test_the_dither_averaged_valve_gives_the_demos_figures(rust_demo, tmp_path):
     (docs/dither_averaging.md): the table's rest position (the mean over the last 0.1 s: the
     resolved valve's dither moves the table 3.1 um peak to peak at 100 Hz) within 1 um, measured
     0.01 um (2.2 um while the averaged spool's ripple was the describing function's, 24 % too
-    large); positioning time within 10 ms (Gauss-Seidel against Jacobi: 9 ms), following error
-    within 1 % and the film and straightness within 0.1 um (halving the step: < 1 %, 0.22 um)."""
+    large); positioning time within 10 ms (measured 3 ms; the resolved table's own +-1.6 um ripple
+    blurs its crossing of the 10 um band by +-7.5 ms at the 0.21 um/ms creep there), following
+    error within 1 % (measured 0.22 %; halving the step 0.07 %, libcosim 0.5 %) and the film and
+    straightness within 0.1 um (halving the step: 0.22 um over the move)."""
     r = subprocess.run([str(viewer_binary()), "demo", "--out", str(tmp_path), "--no-open",
                         "--no-fmu-recording", "--set", "valve.dither_model=averaged"],
                        capture_output=True, text=True, timeout=600,
