@@ -129,10 +129,11 @@ pub fn crossed(a: &[f64], b: &[f64]) -> bool {
 }
 
 /// Magic and version of serialised FMU states (3: the valve's stick/slip
-/// state; 4: the guide's massless_spool row and option; a state of an
-/// earlier build is refused by its version).
+/// state; 4: the guide's massless_spool row and option; 6: the averaged
+/// valve's operating point; a state of an earlier build is refused by its
+/// version).
 const STATE_MAGIC: &[u8; 4] = b"HSv1";
-const STATE_VERSION: u16 = 5;
+const STATE_VERSION: u16 = 6;
 
 impl<M: Model> Default for Simulation<M> {
     fn default() -> Self {

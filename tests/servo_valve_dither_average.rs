@@ -168,3 +168,107 @@ fn the_ripple_in_the_flows_is_the_resolved_spools_and_the_describing_function_ov
     assert!(df[1].abs() < 0.1 && df[2].abs() < 0.02, "{df:?}");
     assert!(df[2].abs() < df[1].abs() && df[1].abs() < df[0].abs());
 }
+
+/// The averaged valve's operating points made during `events` (its
+/// `logEvents` message).
+fn operating_points(events: &[hydroservo::model::Event]) -> usize {
+    events
+        .iter()
+        .filter(|e| e.message.contains("operating point made"))
+        .count()
+}
+
+/// `outs` every H for the current `i(t)` and supply `ps(t)` from `t0`
+/// over `dur`, and the operating points the averaged model made.
+fn run_supplied(
+    s: &mut Sim,
+    t0: f64,
+    dur: f64,
+    i: &dyn Fn(f64) -> f64,
+    ps: &dyn Fn(f64) -> f64,
+    outs: &[V],
+) -> (Vec<Vec<f64>>, usize) {
+    let n = (dur / H).round() as usize;
+    let mut rows = vec![Vec::with_capacity(n); outs.len()];
+    let mut made = 0;
+    for k in 0..n {
+        let t = t0 + k as f64 * H;
+        set(s, V::i_diff, i(t + 0.5 * H));
+        set(s, V::p_S, ps(t + 0.5 * H));
+        made += operating_points(&s.do_step(t, H).unwrap());
+        for (row, &v) in rows.iter_mut().zip(outs) {
+            row.push(get(s, v));
+        }
+    }
+    (rows, made)
+}
+
+const PS: f64 = 70.0 * hydroservo::units::KGF_PER_CM2;
+
+#[test]
+fn a_supply_that_moves_every_step_follows_the_resolved_valve_from_a_few_operating_points() {
+    // a pump-fed supply: 70 kgf/cm2 +-5 % at 2 Hz under a 5 mA current at
+    // 1 Hz. The averaged model makes its operating point again only where
+    // the supply has moved 0.5 % of p_S - p_T from the last one (measured
+    // 78 points in the 1.05 s, against 2 100 steps), the friction's scale
+    // following p_S exactly, and its period means follow the resolved
+    // valve's as at a constant supply (measured 0.22 % of the range)
+    let ps = |t: f64| PS * (1.0 + 0.05 * (4.0 * std::f64::consts::PI * t).sin());
+    let i = |t: f64| 5.0 * MA * (2.0 * std::f64::consts::PI * (t - LEAD_S).max(0.0)).sin();
+    let outs = [V::y_spool, V::Q_A];
+    let (r, _) = run_supplied(&mut valve(false, 0.0), 0.0, LEAD_S + 1.0, &i, &ps, &outs);
+    let (a, made) = run_supplied(&mut valve(true, 0.0), 0.0, LEAD_S + 1.0, &i, &ps, &outs);
+    let range = period_mean(&r[0])
+        .iter()
+        .fold(0.0f64, |m, y| m.max(y.abs()));
+    let gap = max_gap(&r[0], &a[0]) / range;
+    eprintln!(
+        "{made} operating points, y gap {:.3} % of the range",
+        gap * 100.0
+    );
+    // the supply travels 4 * 5 % * 2 Hz * 1.05 s = 42 %: 84 points at one
+    // every 0.5 %
+    assert!((20..=200).contains(&made), "{made} operating points");
+    assert!(gap < 0.005, "{gap}");
+}
+
+#[test]
+fn a_supply_that_wobbles_by_round_off_keeps_its_operating_point_and_a_state_restores_it() {
+    // an input table interpolated by the host moves p_S by an ulp now and
+    // then: that is not a new operating point (before, each such wobble
+    // made it again: fmpy's simulate_fmu of the 1 s step, 62 ms instead of
+    // 166-178 ms). A state saved after the supply has moved restores the
+    // operating point it had, so the restored run is the same bit for bit
+    let wobble = |t: f64| {
+        PS * if ((t / H) as usize).is_multiple_of(2) {
+            1.0
+        } else {
+            1.0 + 1e-15
+        }
+    };
+    let mut s = valve(true, 0.0);
+    let i = |_t: f64| 2.0 * MA;
+    let (_, made) = run_supplied(&mut s, 0.0, 0.2, &i, &wobble, &[V::y_spool]);
+    assert_eq!(made, 1, "round-off in p_S made new operating points");
+    // now a real move, 2 %: a new operating point, kept in the state
+    let moved = |_t: f64| PS * 1.02;
+    let (_, made) = run_supplied(&mut s, 0.2, 0.05, &i, &moved, &[V::y_spool]);
+    assert_eq!(made, 1);
+    let saved = Sim::serialize_state(&s.get_state().unwrap()).unwrap();
+    let t0 = 0.25;
+    let cont = |s: &mut Sim| {
+        let mut ys = vec![];
+        for k in 0..200 {
+            let t = t0 + k as f64 * H;
+            // back within 0.5 % of the point it was made at: kept
+            set(s, V::p_S, PS * 1.017);
+            s.do_step(t, H).unwrap();
+            ys.push(get(s, V::Q_A));
+        }
+        ys
+    };
+    let first = cont(&mut s);
+    s.set_state(&Sim::deserialize_state(&saved).unwrap())
+        .unwrap();
+    assert_eq!(cont(&mut s), first);
+}

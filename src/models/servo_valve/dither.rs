@@ -21,6 +21,7 @@ use super::pilot::{breakaway_force, Friction};
 use super::{back_pressures, rhs, Inputs, N};
 use crate::autodiff::{Dual, Real};
 use nalgebra::{Complex, Matrix4, Vector4};
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Gauss–Legendre nodes and weights on [−1, 1] (Newton on Pₙ).
@@ -110,7 +111,7 @@ fn stribeck_average(gl: &[(f64, f64)], v: f64, a: f64, vs: f64) -> (f64, f64) {
 
 /// `D(v̄)` on a uniform grid, evaluated by cubic Hermite interpolation
 /// (values and slopes at the nodes: continuous slope for the integrator).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct StribeckTable {
     v_max: f64,
     dv: f64,
@@ -168,8 +169,15 @@ impl StribeckTable {
     }
 }
 
+/// How far the supply or tank pressure may move, as a fraction of the
+/// supply–tank difference, before the operating point is made again (a
+/// pump-fed supply that moves every step would otherwise cost ≈ 1 ms a
+/// step; the dither amplitudes move by about as little, far below the
+/// averaging's own error).
+pub const PRESSURE_TOLERANCE: f64 = 5e-3;
+
 /// The averaged model at one operating point.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DitherAverage {
     /// Supply, tank, dither amplitude and frequency it was computed for.
     key: [f64; 4],
@@ -191,9 +199,22 @@ impl DitherAverage {
         [u.ps, u.pt, u.dither_amplitude, u.dither_frequency]
     }
 
-    /// True when computed for the operating point of `u`.
+    /// Supply, tank, dither amplitude and frequency it was computed for.
+    pub fn operating_point(&self) -> [f64; 4] {
+        self.key
+    }
+
+    /// True when it serves the operating point of `u`: the same dither,
+    /// and supply and tank pressures within [`PRESSURE_TOLERANCE`] of
+    /// their difference from those it was computed for (the friction's
+    /// scale follows the pressures exactly, `friction`).
     pub fn is_for(&self, u: &Inputs) -> bool {
-        self.key == Self::key(u)
+        let [ps, pt, a, f] = self.key;
+        let near = PRESSURE_TOLERANCE * (ps - pt).abs();
+        a == u.dither_amplitude
+            && f == u.dither_frequency
+            && (u.ps - ps).abs() <= near
+            && (u.pt - pt).abs() <= near
     }
 
     /// The averaged model of valve `p` for the inputs' supply, tank and dither.

@@ -20,7 +20,7 @@ use crate::hydraulics::floored_rate;
 use crate::model::StateVar;
 use crate::model::{Event, Model, ModelError, Regime};
 use crate::solver::{OdeSystem, Rodas4, SolverOptions, SolverStats};
-use crate::units::P_VACUUM;
+use crate::units::{KGF_PER_CM2, MA, P_VACUUM, UM};
 use crate::variables::Store;
 use dither::DitherAverage;
 use held::Ahead;
@@ -443,6 +443,8 @@ struct EventFlags {
     spool_stuck: bool,
     /// `dither_model = averaged` asked for where it does not apply.
     dither_resolved: bool,
+    /// The operating point of the averaged model last reported.
+    average_at: Option<[f64; 4]>,
 }
 
 /// One ServoValve instance after initialisation.
@@ -457,9 +459,9 @@ pub struct ServoValve {
     flags: EventFlags,
     /// Linear theory at the initial supply (calculated parameters, fixed).
     theory: [f64; 5],
-    /// The dither-averaged model at the last operating point (made again
-    /// from the parameters and inputs when needed; not part of the state).
-    #[serde(skip)]
+    /// The dither-averaged model at the last operating point, made again
+    /// where the inputs leave it (part of the FMU state: which point it
+    /// was made at depends on the inputs' history).
     average: std::cell::RefCell<Option<DitherAverage>>,
     /// The averaged model's inputs at the last communication step.
     held: Option<Inputs>,
@@ -767,7 +769,37 @@ pub fn linear_theory(p: &ValveParams, ps: f64) -> [f64; 5] {
 
 impl ServoValve {
     fn report_events(&mut self, u: &Inputs, t: f64, events: &mut Vec<Event>) {
-        let resolved = wants_average(&self.params, u) && !self.with_average(u, |avg| avg.is_some());
+        let average = wants_average(&self.params, u).then(|| {
+            self.with_average(u, |avg| {
+                avg.map(|a| {
+                    let [ps, pt, ..] = a.operating_point();
+                    (
+                        a.operating_point(),
+                        format!(
+                            "t = {t:.6} s: dither_model = averaged, operating point made at p_S = \
+                         {:.3} kgf/cm2, p_T = {:.3} kgf/cm2, {:.3} mA at {} Hz: the spool's \
+                         ripple {:.3} um (the resolved spool's first harmonic), its sliding \
+                         velocity amplitude {:.3} mm/s (describing function), the iron's \
+                         play left {:.3} mA",
+                            ps / KGF_PER_CM2,
+                            pt / KGF_PER_CM2,
+                            u.dither_amplitude / MA,
+                            u.dither_frequency,
+                            a.y_amplitude / UM,
+                            a.v_amplitude * 1e3,
+                            a.play_half_width / MA
+                        ),
+                    )
+                })
+            })
+        });
+        if let Some(Some((at, message))) = &average {
+            if self.flags.average_at != Some(*at) {
+                events.push(Event::info("logEvents", message.clone()));
+                self.flags.average_at = Some(*at);
+            }
+        }
+        let resolved = matches!(average, Some(None));
         if resolved != self.flags.dither_resolved {
             events.push(if resolved {
                 Event::warning(format!(
