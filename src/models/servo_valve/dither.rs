@@ -284,7 +284,7 @@ impl DitherAverage {
         // leaves out (+24 % at 3 mA), so its ripple is the resolved model's
         // own first harmonic (should that integration fail, the describing
         // function's); the friction average keeps the sliding amplitude
-        avg.y_amplitude = super::resolved::spool_ripple(p, u).map_or(avg.v_amplitude / w, |r| r.y);
+        avg.y_amplitude = super::resolved::spool_ripple(p, u).unwrap_or(avg.v_amplitude / w);
         avg.table = StribeckTable::new(avg.v_amplitude, p.v_stribeck);
         avg
     }

@@ -769,34 +769,39 @@ pub fn linear_theory(p: &ValveParams, ps: f64) -> [f64; 5] {
 
 impl ServoValve {
     fn report_events(&mut self, u: &Inputs, t: f64, events: &mut Vec<Event>) {
+        // the point only, on every step; its message only when it is new
         let average = wants_average(&self.params, u).then(|| {
             self.with_average(u, |avg| {
                 avg.map(|a| {
-                    let [ps, pt, ..] = a.operating_point();
                     (
                         a.operating_point(),
-                        format!(
-                            "t = {t:.6} s: dither_model = averaged, operating point made at p_S = \
-                         {:.3} kgf/cm2, p_T = {:.3} kgf/cm2, {:.3} mA at {} Hz: the spool's \
-                         ripple {:.3} um (the resolved spool's first harmonic), its sliding \
-                         velocity amplitude {:.3} mm/s (describing function), the iron's \
-                         play left {:.3} mA",
-                            ps / KGF_PER_CM2,
-                            pt / KGF_PER_CM2,
-                            u.dither_amplitude / MA,
-                            u.dither_frequency,
-                            a.y_amplitude / UM,
-                            a.v_amplitude * 1e3,
-                            a.play_half_width / MA
-                        ),
+                        a.y_amplitude,
+                        a.v_amplitude,
+                        a.play_half_width,
                     )
                 })
             })
         });
-        if let Some(Some((at, message))) = &average {
-            if self.flags.average_at != Some(*at) {
-                events.push(Event::info("logEvents", message.clone()));
-                self.flags.average_at = Some(*at);
+        if let Some(Some((at, ripple, sliding, play))) = average {
+            if self.flags.average_at != Some(at) {
+                let [ps, pt, amplitude, frequency] = at;
+                events.push(Event::info(
+                    "logEvents",
+                    format!(
+                        "t = {t:.6} s: dither_model = averaged, operating point made at p_S = \
+                         {:.3} kgf/cm2, p_T = {:.3} kgf/cm2, {:.3} mA at {frequency} Hz: the \
+                         spool's ripple {:.3} um (the resolved spool's first harmonic), its \
+                         sliding velocity amplitude {:.3} mm/s (describing function), the \
+                         iron's play left {:.3} mA",
+                        ps / KGF_PER_CM2,
+                        pt / KGF_PER_CM2,
+                        amplitude / MA,
+                        ripple / UM,
+                        sliding * 1e3,
+                        play / MA
+                    ),
+                ));
+                self.flags.average_at = Some(at);
             }
         }
         let resolved = matches!(average, Some(None));

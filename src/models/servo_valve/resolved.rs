@@ -51,33 +51,26 @@ impl Resolved<'_> {
     }
 }
 
-/// The spool's motion under the dither alone: the first harmonics, at the
-/// dither frequency, of its position [m] and velocity [m/s].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Ripple {
-    pub y: f64,
-    pub v: f64,
-}
-
 /// How long the motion is integrated before the ripple is read (at least
 /// one period): the flapper's transient and the spool's first reversals
 /// [s]; 5 periods of the paper's 100 Hz dither.
 const SETTLE: f64 = 0.05;
-/// Periods the first harmonics are read over.
+/// Periods the first harmonic is read over.
 const MEASURED_PERIODS: usize = 2;
 /// Samples per period (the integration's points and the DFT's).
 const SAMPLES: usize = 16;
-/// The integration's tolerance (the first harmonics within 0.2 % of a run
+/// The integration's tolerance (the first harmonic within 0.2 % of a run
 /// at 1e-8 with 64 samples over 10 periods after 30, at 3, 5 and 10 mA).
 const RIPPLE_TOL: f64 = 1e-5;
 
-/// The resolved valve's periodic motion at null (no mean current) under
+/// The spool's ripple [m]: the first harmonic, at the dither frequency, of
+/// the resolved valve's periodic motion at null (no mean current) under
 /// the dither of `u` at its supply and tank pressures: integrated from the
 /// null equilibrium with its stick/slip friction and the iron's play, the
 /// spool dwelling at each reversal as it does (which the describing
 /// function of a sliding spool leaves out). The port pressures do not act
 /// on the spool.
-pub fn spool_ripple(p: &ValveParams, u: &Inputs) -> Result<Ripple, ModelError> {
+pub fn spool_ripple(p: &ValveParams, u: &Inputs) -> Result<f64, ModelError> {
     let u0 = Inputs { i_diff: 0.0, ..*u };
     let mut x = ServoValve::steady_state(p, &u0);
     let mut friction = friction_at_rest(p, &u0, &x);
@@ -91,7 +84,7 @@ pub fn spool_ripple(p: &ValveParams, u: &Inputs) -> Result<Ripple, ModelError> {
     let mut solver = Rodas4::new();
     let h = 1.0 / (u.dither_frequency * SAMPLES as f64);
     let settle = ((SETTLE * u.dither_frequency).ceil() as usize).max(1);
-    let (mut y, mut v) = ([0.0; 2], [0.0; 2]);
+    let mut y = [0.0; 2];
     for k in 0..(settle + MEASURED_PERIODS) * SAMPLES {
         let t = k as f64 * h;
         (x, friction) = run.step(&mut solver, t, t + h, x, friction)?;
@@ -99,12 +92,7 @@ pub fn spool_ripple(p: &ValveParams, u: &Inputs) -> Result<Ripple, ModelError> {
             let th = 2.0 * PI * ((k + 1) % SAMPLES) as f64 / SAMPLES as f64;
             let (s, c) = th.sin_cos();
             y = [y[0] + x[2] * s, y[1] + x[2] * c];
-            v = [v[0] + x[3] * s, v[1] + x[3] * c];
         }
     }
-    let n = 0.5 * (MEASURED_PERIODS * SAMPLES) as f64;
-    Ok(Ripple {
-        y: y[0].hypot(y[1]) / n,
-        v: v[0].hypot(v[1]) / n,
-    })
+    Ok(y[0].hypot(y[1]) / (0.5 * (MEASURED_PERIODS * SAMPLES) as f64))
 }
