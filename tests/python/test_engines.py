@@ -254,9 +254,9 @@ def documented_euler_step(model, version):
 # Euler at half the stable step against CVode, max over the outputs, of
 # their ranges (measured: valve 2.9e-2, guide 3.7e-4, axis 1.3e-1 — its
 # lightly damped 32 Hz mode, which Euler near its limit under-damps —,
-# massless guide 3.5e-3): bounds at 1.4-1.7x
+# massless guide 3.5e-3, the dither-averaged valve 2.3e-2): bounds at 1.4-1.7x
 EULER_ACCURACY = {"ServoValve": 5e-2, "HydrostaticGuide": 1e-3, "FeedAxis": 0.2,
-                  "HydrostaticGuide massless_spool": 5e-3}
+                  "HydrostaticGuide massless_spool": 5e-3, "ServoValve averaged": 4e-2}
 
 # the guide's massless_spool option: its stable step (docs/model_exchange.md,
 # MASSLESS_EULER_STEP_MAX in tests/me_stiffness.rs)
@@ -264,18 +264,24 @@ MASSLESS_EULER_STEP = 2.0e-4
 
 
 @pytest.mark.parametrize("version", [2, 3])
-@pytest.mark.parametrize("model", list(CASES) + ["HydrostaticGuide massless_spool"])
+@pytest.mark.parametrize("model", list(CASES) + ["HydrostaticGuide massless_spool", "ServoValve averaged"])
 def test_model_exchange_under_explicit_euler_at_half_the_documented_step(model, version):
     """A fixed-step explicit host (fmpy's Euler, which steps by output_interval)
     at half and a quarter of the documented stable step, with the input step:
-    it follows CVode, and the error halves with the step (first order)."""
+    it follows CVode, and the error halves with the step (first order). The
+    dither-averaged valve (3 mA) has the resolved valve's stable step; its
+    reference is CVode at 1e-8 (at 1e-10 fmpy's CVode stops with "mxstep" after
+    the input step: docs/dither_averaging.md)."""
     case = model
     model, _, option = model.partition(" ")
-    if option:
+    rtol = 1e-10
+    if option == "averaged":
+        start, h, rtol = AVERAGED, documented_euler_step(model, version) / 2, 1e-8
+    elif option:
         start, h = {option: True}, MASSLESS_EULER_STEP / 2
     else:
         start, h = {}, documented_euler_step(model, version) / 2
-    t_ref, y_ref = fmpy_me(model, version, rtol=1e-10, start_values=start)
+    t_ref, y_ref = fmpy_me(model, version, rtol=rtol, start_values=start)
     grid = np.arange(0.0, CASES[model][2] + 1e-9, 1e-3)
     errors = []
     for step in (h, h / 2):
